@@ -89,7 +89,7 @@ pub struct FieldOperators<T: Real> {
 ///
 /// ```
 /// use dg_core::{JetGeometry, LocalParametrization, Sphere, Vector3};
-/// let sphere = Sphere::new(Vector3::zeros(), 2.0);
+/// let sphere = Sphere::new(Vector3::zeros(), 2.0f64);
 /// let g = JetGeometry::try_new(&sphere.jet(1.0, 0.5)).unwrap();
 /// assert!((g.gaussian_curvature() - 0.25).abs() < 1e-14);
 /// assert!((g.mean_curvature() - 0.5).abs() < 1e-14);
@@ -124,7 +124,8 @@ impl<T: Real> JetGeometry<T> {
         let area_element = cross.norm();
         let (ns, nt) = (jet.x_s.norm(), jet.x_t.norm());
         let scale = ns * nt;
-        if !(area_element > lit::<T>(16.0) * epsilon::<T>() * scale) || !area_element.is_finite() {
+        // Finite inputs give a finite cross product; the comparison is then total.
+        if area_element <= lit::<T>(16.0) * epsilon::<T>() * scale || !area_element.is_finite() {
             let sin_angle = if scale > T::zero() {
                 area_element / scale
             } else {

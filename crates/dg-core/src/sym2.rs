@@ -23,7 +23,7 @@ pub struct SymmetricEigen2<T: Real> {
 ///
 /// ```
 /// use dg_core::{Matrix2, symmetric_eigen2};
-/// let e = symmetric_eigen2(&Matrix2::new(2.0, 1.0, 1.0, 2.0));
+/// let e = symmetric_eigen2(&Matrix2::new(2.0f64, 1.0, 1.0, 2.0));
 /// assert!((e.max - 3.0).abs() < 1e-15 && (e.min - 1.0).abs() < 1e-15);
 /// ```
 pub fn symmetric_eigen2<T: Real>(m: &Matrix2<T>) -> SymmetricEigen2<T> {
