@@ -1,0 +1,973 @@
+//! Exact window propagation with a vertex-oriented priority queue.
+//!
+//! A *window* lives on half-edge `h` and waits to cross the face of `h`. In the frame of `h`
+//! (start `(0,0)`, end `(L,0)`, opposite corner `c = (cx, cy)`, `cy >= 0`) it holds an interval
+//! `[b0, b1]` of the edge, the unfolded image `s = (sx, sy)`, `sy <= 0`, of its (pseudo-)source
+//! and the distance `σ` of that source: the distance carried to a point `x` of the interval is
+//! `D(x) = σ + |x - s|` and every straight ray from `s` through the interval is a geodesic.
+//!
+//! Pending windows are grouped by the vertex opposite their half-edge; the priority queue holds
+//! vertices keyed by `(smallest pending distance, vertex id)` with stale-entry checks. Popping a
+//! vertex `c` crosses all its pending windows in two passes: the first updates `d(c)` and, per
+//! half-edge, remembers the best visible ray to `c` (its entry point `z` on the edge); the second
+//! propagates each window to the two other edges of the face. Pruning rules, each of which only
+//! drops rays that a strictly shorter real path beats:
+//! - *endpoint walk*: `d(P) + |P x| < D(x)` for an endpoint `P` of the window's edge; because
+//!   `D(x) - |P x|` is monotone along the edge the beaten part is an end interval whose boundary
+//!   solves a linear equation, so windows are trimmed or dropped exactly;
+//! - *one angle, two sides*: a window that is not the best one at `c` through the same edge
+//!   (`σ + |s c| >= d_best(c)`) keeps only rays on its own side of the best ray `z → c`; rays
+//!   crossing it are beaten at the crossing point (triangle inequality);
+//! - *distance cap* (`max_distance`) and degenerate (zero-width) windows.
+//!
+//! Saddle vertices (angle sum > 2π) and boundary vertices become pseudo-sources with
+//! `σ = d(v)` once their distance is settled.
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+use dg_core::{Real, Vector3, lit, to_f64};
+
+use crate::connectivity::{Connectivity, NONE, rel_tol};
+use crate::error::GeodesicError;
+
+/// A source of a distance computation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum GeodesicSource<T> {
+    /// A mesh vertex (row index into the positions).
+    Vertex(usize),
+    /// A point inside (or on the boundary of) a face, given by barycentric weights of the
+    /// face's corners in order; the weights must be finite, `>= 0` up to `√ε` and sum to 1.
+    Point {
+        /// The face (row index into the faces).
+        face: usize,
+        /// Barycentric weights of the corners `faces[face][0..3]`.
+        bary: [T; 3],
+    },
+}
+
+/// Options of a distance computation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub struct GeodesicOptions<T> {
+    /// Stop the propagation at this distance: vertices farther away get `+∞`; vertices within
+    /// the cap get their exact distance.
+    pub max_distance: Option<T>,
+    /// Keep the propagated windows so that [`GeodesicField::distance_at`] can evaluate the
+    /// exact distance inside faces (costs memory proportional to the window count).
+    pub keep_windows: bool,
+}
+
+impl<T> Default for GeodesicOptions<T> {
+    fn default() -> Self {
+        Self {
+            max_distance: None,
+            keep_windows: false,
+        }
+    }
+}
+
+/// Diagnostics of one propagation.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[non_exhaustive]
+pub struct GeodesicStats {
+    /// Windows created (source and pseudo-source windows and children).
+    pub windows_created: usize,
+    /// Windows propagated across a face.
+    pub windows_propagated: usize,
+    /// Windows dropped by a pruning rule (endpoint walk, degenerate width, distance cap).
+    pub windows_pruned: usize,
+    /// Largest number of windows waiting in the queue at one time.
+    pub peak_windows: usize,
+    /// Pseudo-source emissions (sources, saddle and boundary vertices; re-emissions count).
+    pub pseudo_sources: usize,
+    /// Vertices popped from the priority queue (batches processed).
+    pub vertex_pops: usize,
+}
+
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Window<T> {
+    pub b0: T,
+    pub b1: T,
+    pub sx: T,
+    pub sy: T,
+    pub sigma: T,
+    pub he: u32,
+    pub id: u32,
+}
+
+impl<T: Real> Window<T> {
+    #[inline(always)]
+    fn dist_at(&self, x: T) -> T {
+        let dx = x - self.sx;
+        self.sigma + (dx * dx + self.sy * self.sy).sqrt()
+    }
+    #[inline(always)]
+    fn min_dist(&self) -> T {
+        let x = self.sx.max(self.b0).min(self.b1);
+        self.dist_at(x)
+    }
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Barrier<T> {
+    z: T,
+    dist: T,
+    owner: u32,
+}
+
+const KIND_EMIT: u8 = 0;
+const KIND_BATCH: u8 = 1;
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Entry {
+    key: f64,
+    vertex: u32,
+    kind: u8,
+}
+impl Eq for Entry {}
+impl Ord for Entry {
+    fn cmp(&self, other: &Self) -> Ordering {
+        // min-heap on (key, vertex, kind)
+        other
+            .key
+            .total_cmp(&self.key)
+            .then_with(|| other.vertex.cmp(&self.vertex))
+            .then_with(|| other.kind.cmp(&self.kind))
+    }
+}
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+/// A point source placed in one face: its corner weights and its position in the frame of
+/// the face's first half-edge.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct FacePoint<T> {
+    pub face: u32,
+    pub p: [T; 2],
+}
+
+/// Reusable exact geodesic solver for one mesh.
+///
+/// Build it once (`O(F)` connectivity and intrinsic frames), then run any number of queries.
+///
+/// # Example
+/// ```
+/// use dg_core::Vector3;
+/// use dg_geodesic::{GeodesicSolver, GeodesicSource};
+/// // Unit square split along the diagonal (0, 2).
+/// let p = vec![
+///     Vector3::new(0.0, 0.0, 0.0),
+///     Vector3::new(1.0, 0.0, 0.0),
+///     Vector3::new(1.0, 1.0, 0.0),
+///     Vector3::new(0.0, 1.0, 0.0),
+/// ];
+/// let f = vec![[0, 1, 2], [0, 2, 3]];
+/// let solver = GeodesicSolver::try_from_arrays(&p, &f)?;
+/// let d = solver.distances(&[GeodesicSource::Vertex(1)])?;
+/// assert!((d[3] - 2f64.sqrt()).abs() < 1e-14);
+/// # Ok::<(), dg_geodesic::GeodesicError>(())
+/// ```
+#[derive(Clone, Debug)]
+pub struct GeodesicSolver<T> {
+    conn: Connectivity<T>,
+}
+
+/// The solved distance field of one query.
+#[derive(Clone, Debug)]
+pub struct GeodesicField<T> {
+    distances: Vec<T>,
+    stats: GeodesicStats,
+    windows: Option<KeptWindows<T>>,
+}
+
+#[derive(Clone, Debug)]
+struct KeptWindows<T> {
+    conn: Connectivity<T>,
+    /// CSR offsets by half-edge.
+    start: Vec<u32>,
+    windows: Vec<Window<T>>,
+    points: Vec<FacePoint<T>>,
+    max_distance: Option<T>,
+}
+
+impl<T: Real> GeodesicSolver<T> {
+    /// Builds the solver from raw arrays: positions and counter-clockwise triangles.
+    ///
+    /// Only edge lengths and connectivity are used afterwards.
+    ///
+    /// # Errors
+    /// [`GeodesicError::FaceIndexOutOfRange`], [`GeodesicError::RepeatedVertexInFace`],
+    /// [`GeodesicError::NonFiniteCoordinate`], [`GeodesicError::NonManifoldEdge`].
+    pub fn try_from_arrays(
+        positions: &[Vector3<T>],
+        faces: &[[u32; 3]],
+    ) -> Result<Self, GeodesicError> {
+        Ok(Self {
+            conn: Connectivity::try_new(positions, faces)?,
+        })
+    }
+
+    /// Number of vertices of the mesh.
+    pub fn n_vertices(&self) -> usize {
+        self.conn.n_vertices
+    }
+
+    /// Number of faces of the mesh.
+    pub fn n_faces(&self) -> usize {
+        self.conn.faces.len()
+    }
+
+    /// Exact geodesic distance from the nearest source to every vertex (`+∞` where no source
+    /// is reachable).
+    ///
+    /// # Errors
+    /// See [`GeodesicSolver::solve`].
+    pub fn distances(&self, sources: &[GeodesicSource<T>]) -> Result<Vec<T>, GeodesicError> {
+        Ok(self
+            .solve(sources, &GeodesicOptions::default())?
+            .into_distances())
+    }
+
+    /// Like [`GeodesicSolver::distances`] with options.
+    ///
+    /// # Errors
+    /// See [`GeodesicSolver::solve`].
+    pub fn distances_with(
+        &self,
+        sources: &[GeodesicSource<T>],
+        options: &GeodesicOptions<T>,
+    ) -> Result<Vec<T>, GeodesicError> {
+        Ok(self.solve(sources, options)?.into_distances())
+    }
+
+    /// Runs the window propagation and returns the field (distances, statistics and, with
+    /// `keep_windows`, the windows for [`GeodesicField::distance_at`]).
+    ///
+    /// # Errors
+    /// - [`GeodesicError::NoSources`] for an empty source list;
+    /// - [`GeodesicError::SourceVertexOutOfRange`], [`GeodesicError::FaceOutOfRange`],
+    ///   [`GeodesicError::InvalidBarycentrics`] for a bad source;
+    /// - [`GeodesicError::InvalidMaxDistance`] for a negative or NaN cap.
+    pub fn solve(
+        &self,
+        sources: &[GeodesicSource<T>],
+        options: &GeodesicOptions<T>,
+    ) -> Result<GeodesicField<T>, GeodesicError> {
+        if sources.is_empty() {
+            return Err(GeodesicError::NoSources);
+        }
+        if let Some(m) = options.max_distance
+            && !(m >= T::zero())
+        {
+            return Err(GeodesicError::InvalidMaxDistance { value: to_f64(m) });
+        }
+        let mut run = Run::new(&self.conn, options);
+        for s in sources {
+            match *s {
+                GeodesicSource::Vertex(v) => {
+                    if v >= self.conn.n_vertices {
+                        return Err(GeodesicError::SourceVertexOutOfRange {
+                            vertex: v,
+                            n_vertices: self.conn.n_vertices,
+                        });
+                    }
+                    run.vertex_sources.push(v as u32);
+                }
+                GeodesicSource::Point { face, bary } => {
+                    let b = validate_bary(&self.conn, face, bary)?;
+                    run.point_sources.push((face as u32, b));
+                }
+            }
+        }
+        run.execute();
+        Ok(run.finish(options))
+    }
+}
+
+fn validate_bary<T: Real>(
+    conn: &Connectivity<T>,
+    face: usize,
+    bary: [T; 3],
+) -> Result<[T; 3], GeodesicError> {
+    if face >= conn.faces.len() {
+        return Err(GeodesicError::FaceOutOfRange {
+            face,
+            n_faces: conn.faces.len(),
+        });
+    }
+    let bad = || GeodesicError::InvalidBarycentrics {
+        face,
+        bary: bary.map(to_f64),
+    };
+    let tol = dg_core::epsilon::<T>().sqrt();
+    if bary.iter().any(|b| !b.is_finite() || *b < -tol) {
+        return Err(bad());
+    }
+    let sum = bary[0] + bary[1] + bary[2];
+    if (sum - T::one()).abs() > tol {
+        return Err(bad());
+    }
+    let c = bary.map(|b| b.max(T::zero()));
+    let s = c[0] + c[1] + c[2];
+    Ok(c.map(|b| b / s))
+}
+
+/// One-off exact geodesic distance from the sources to every vertex.
+///
+/// Builds a [`GeodesicSolver`] and runs one query; use the solver directly for many queries.
+///
+/// # Errors
+/// Mesh errors of [`GeodesicSolver::try_from_arrays`] and source errors of
+/// [`GeodesicSolver::solve`].
+///
+/// # Example
+/// ```
+/// use dg_core::Vector3;
+/// use dg_geodesic::{exact_geodesic_distance_from_arrays, GeodesicSource};
+/// let p = vec![
+///     Vector3::new(0.0, 0.0, 0.0),
+///     Vector3::new(3.0, 0.0, 0.0),
+///     Vector3::new(0.0, 4.0, 0.0),
+/// ];
+/// let d = exact_geodesic_distance_from_arrays(&p, &[[0, 1, 2]], &[GeodesicSource::Vertex(1)])?;
+/// assert_eq!(d, vec![3.0, 0.0, 5.0]);
+/// # Ok::<(), dg_geodesic::GeodesicError>(())
+/// ```
+pub fn exact_geodesic_distance_from_arrays<T: Real>(
+    positions: &[Vector3<T>],
+    faces: &[[u32; 3]],
+    sources: &[GeodesicSource<T>],
+) -> Result<Vec<T>, GeodesicError> {
+    GeodesicSolver::try_from_arrays(positions, faces)?.distances(sources)
+}
+
+impl<T: Real> GeodesicField<T> {
+    /// Distance of every vertex (`+∞`: unreachable or beyond `max_distance`).
+    pub fn distances(&self) -> &[T] {
+        &self.distances
+    }
+
+    /// Consumes the field and returns the vertex distances.
+    pub fn into_distances(self) -> Vec<T> {
+        self.distances
+    }
+
+    /// Statistics of the propagation.
+    pub fn stats(&self) -> GeodesicStats {
+        self.stats
+    }
+
+    /// Exact distance at a point inside a face, from the windows crossing the face, the
+    /// distances of its corners plus the straight segment, and point sources in the face:
+    /// `d(q) = min( min_w σ_w + |q - s_w| over windows w that see q, min_i d(v_i) + |q - v_i| )`.
+    ///
+    /// # Errors
+    /// [`GeodesicError::WindowsNotKept`] if the field was solved without
+    /// [`GeodesicOptions::keep_windows`]; [`GeodesicError::FaceOutOfRange`] /
+    /// [`GeodesicError::InvalidBarycentrics`] for a bad point.
+    pub fn distance_at(&self, face: usize, bary: [T; 3]) -> Result<T, GeodesicError> {
+        let kept = self.windows.as_ref().ok_or(GeodesicError::WindowsNotKept)?;
+        let conn = &kept.conn;
+        let b = validate_bary(conn, face, bary)?;
+        let mut best = lit::<T>(f64::INFINITY);
+        // Corners and point sources in the frame of half-edge 3 f.
+        let h0 = 3 * face as u32;
+        let l0 = conn.len[h0 as usize];
+        let [cx, cy] = conn.opp[h0 as usize];
+        let q = [b[1] * l0 + b[2] * cx, b[2] * cy];
+        let corners = [[T::zero(), T::zero()], [l0, T::zero()], [cx, cy]];
+        for i in 0..3 {
+            let d = self.distances[conn.faces[face][i] as usize];
+            if d.is_finite() {
+                best = best.min(d + dist2(q, corners[i]));
+            }
+        }
+        for p in &kept.points {
+            if p.face as usize == face {
+                best = best.min(dist2(q, p.p));
+            }
+        }
+        for i in 0..3u32 {
+            let h = h0 + i;
+            let l = conn.len[h as usize];
+            let [cx, cy] = conn.opp[h as usize];
+            let (ws, we, wo) = (
+                b[i as usize],
+                b[((i + 1) % 3) as usize],
+                b[((i + 2) % 3) as usize],
+            );
+            let _ = ws;
+            let qx = we * l + wo * cx;
+            let qy = wo * cy;
+            let tol = rel_tol::<T>() * l;
+            let lo = kept.start[h as usize] as usize;
+            let hi = kept.start[h as usize + 1] as usize;
+            for w in &kept.windows[lo..hi] {
+                let den = qy - w.sy;
+                let x = if den > T::zero() {
+                    w.sx + (qx - w.sx) * (-w.sy) / den
+                } else {
+                    qx
+                };
+                if x >= w.b0 - tol && x <= w.b1 + tol {
+                    best = best.min(w.sigma + dist2([qx, qy], [w.sx, w.sy]));
+                }
+            }
+        }
+        if let Some(m) = kept.max_distance
+            && best > m
+        {
+            best = lit(f64::INFINITY);
+        }
+        Ok(best)
+    }
+}
+
+#[inline(always)]
+fn dist2<T: Real>(a: [T; 2], b: [T; 2]) -> T {
+    let dx = a[0] - b[0];
+    let dy = a[1] - b[1];
+    (dx * dx + dy * dy).sqrt()
+}
+
+struct Run<'a, T> {
+    conn: &'a Connectivity<T>,
+    tol: T,
+    inf: T,
+    max_distance: T,
+    dist: Vec<T>,
+    emitted: Vec<T>,
+    pending: Vec<Vec<Window<T>>>,
+    pkey: Vec<f64>,
+    barrier: Vec<Barrier<T>>,
+    heap: BinaryHeap<Entry>,
+    stats: GeodesicStats,
+    alive: usize,
+    next_id: u32,
+    keep: bool,
+    kept: Vec<Window<T>>,
+    points: Vec<FacePoint<T>>,
+    vertex_sources: Vec<u32>,
+    point_sources: Vec<(u32, [T; 3])>,
+    scratch: Vec<(T, T)>,
+}
+
+impl<'a, T: Real> Run<'a, T> {
+    fn new(conn: &'a Connectivity<T>, options: &GeodesicOptions<T>) -> Self {
+        let inf = lit::<T>(f64::INFINITY);
+        let nv = conn.n_vertices;
+        let nh = conn.twin.len();
+        Self {
+            conn,
+            tol: rel_tol::<T>(),
+            inf,
+            max_distance: options.max_distance.unwrap_or(inf),
+            dist: vec![inf; nv],
+            emitted: vec![inf; nv],
+            pending: vec![Vec::new(); nv],
+            pkey: vec![f64::INFINITY; nv],
+            barrier: vec![
+                Barrier {
+                    z: T::zero(),
+                    dist: inf,
+                    owner: u32::MAX,
+                };
+                nh
+            ],
+            heap: BinaryHeap::new(),
+            stats: GeodesicStats::default(),
+            alive: 0,
+            next_id: 0,
+            keep: options.keep_windows,
+            kept: Vec::new(),
+            points: Vec::new(),
+            vertex_sources: Vec::new(),
+            point_sources: Vec::new(),
+            scratch: Vec::new(),
+        }
+    }
+
+    #[inline]
+    fn update_vertex(&mut self, v: u32, d: T) {
+        let vi = v as usize;
+        if d < self.dist[vi] {
+            self.dist[vi] = d;
+            if self.conn.pseudo[vi]
+                && d < self.emitted[vi] - self.tol * self.conn.vscale[vi]
+                && d <= self.max_distance
+            {
+                self.heap.push(Entry {
+                    key: to_f64(d),
+                    vertex: v,
+                    kind: KIND_EMIT,
+                });
+            }
+        }
+    }
+
+    fn execute(&mut self) {
+        let vs = std::mem::take(&mut self.vertex_sources);
+        for &v in &vs {
+            self.dist[v as usize] = T::zero();
+        }
+        for &v in &vs {
+            if self.emitted[v as usize] > T::zero() {
+                self.emit_vertex(v);
+            }
+        }
+        let ps = std::mem::take(&mut self.point_sources);
+        for &(face, bary) in &ps {
+            self.emit_point(face, bary);
+        }
+        while let Some(e) = self.heap.pop() {
+            if e.key > to_f64(self.max_distance) {
+                break;
+            }
+            let v = e.vertex as usize;
+            if e.kind == KIND_EMIT {
+                if to_f64(self.dist[v]) != e.key
+                    || !(self.dist[v] < self.emitted[v] - self.tol * self.conn.vscale[v])
+                {
+                    continue;
+                }
+                self.emit_vertex(e.vertex);
+            } else {
+                if self.pkey[v] != e.key {
+                    continue;
+                }
+                self.process_batch(e.vertex);
+            }
+        }
+    }
+
+    /// Emits windows from vertex `v` with `σ = d(v)` into the faces beyond its 1-ring.
+    fn emit_vertex(&mut self, v: u32) {
+        let conn = self.conn;
+        let sigma = self.dist[v as usize];
+        self.emitted[v as usize] = sigma;
+        self.stats.pseudo_sources += 1;
+        for &corner in conn.corners(v as usize) {
+            let f = corner / 3;
+            let i = corner % 3;
+            let face = conn.faces[f as usize];
+            let h_in = 3 * f + i; // v -> v_{i+1}
+            let h_opp = 3 * f + (i + 1) % 3; // v_{i+1} -> v_{i+2}
+            let h_back = 3 * f + (i + 2) % 3; // v_{i+2} -> v
+            self.update_vertex(
+                face[((i + 1) % 3) as usize],
+                sigma + conn.len[h_in as usize],
+            );
+            self.update_vertex(
+                face[((i + 2) % 3) as usize],
+                sigma + conn.len[h_back as usize],
+            );
+            let t = conn.twin[h_opp as usize];
+            if t == NONE {
+                continue;
+            }
+            let l = conn.len[h_opp as usize];
+            let [cx, cy] = conn.opp[h_opp as usize];
+            let w = Window {
+                b0: T::zero(),
+                b1: conn.len[t as usize],
+                sx: l - cx,
+                sy: -cy,
+                sigma,
+                he: t,
+                id: 0,
+            };
+            self.add_window(w);
+        }
+    }
+
+    /// Emits windows from a point source with face weights `bary`.
+    fn emit_point(&mut self, face: u32, bary: [T; 3]) {
+        let conn = self.conn;
+        let small = self.tol;
+        let n_small = bary.iter().filter(|b| **b <= small).count();
+        if n_small >= 2 {
+            // At a corner: a vertex source.
+            let mut k = 0;
+            for i in 1..3 {
+                if bary[i] > bary[k] {
+                    k = i;
+                }
+            }
+            let v = conn.faces[face as usize][k];
+            self.dist[v as usize] = T::zero();
+            if self.emitted[v as usize] > T::zero() {
+                self.emit_vertex(v);
+            }
+            return;
+        }
+        self.emit_point_in_face(face, bary, true);
+    }
+
+    fn emit_point_in_face(&mut self, face: u32, bary: [T; 3], recurse: bool) {
+        let conn = self.conn;
+        let h0 = 3 * face;
+        {
+            let l0 = conn.len[h0 as usize];
+            let [cx, cy] = conn.opp[h0 as usize];
+            let p = [bary[1] * l0 + bary[2] * cx, bary[2] * cy];
+            self.points.push(FacePoint { face, p });
+            let corners = [[T::zero(), T::zero()], [l0, T::zero()], [cx, cy]];
+            for i in 0..3 {
+                let v = conn.faces[face as usize][i];
+                self.update_vertex(v, dist2(p, corners[i]));
+            }
+        }
+        for i in 0..3u32 {
+            let h = h0 + i;
+            let l = conn.len[h as usize];
+            let [cx, cy] = conn.opp[h as usize];
+            let we = bary[((i + 1) % 3) as usize];
+            let wo = bary[((i + 2) % 3) as usize];
+            let px = we * l + wo * cx;
+            let py = wo * cy;
+            let t = conn.twin[h as usize];
+            if t == NONE {
+                continue;
+            }
+            if py > self.tol * l {
+                let w = Window {
+                    b0: T::zero(),
+                    b1: conn.len[t as usize],
+                    sx: l - px,
+                    sy: -py,
+                    sigma: T::zero(),
+                    he: t,
+                    id: 0,
+                };
+                self.add_window(w);
+            } else if recurse {
+                // On the edge: also a source in the neighbouring face.
+                let g = t / 3;
+                let j = t % 3;
+                let lt = conn.len[t as usize];
+                let x = (lt - px).max(T::zero()).min(lt);
+                let mut b = [T::zero(); 3];
+                if lt > T::zero() {
+                    b[j as usize] = (lt - x) / lt;
+                    b[((j + 1) % 3) as usize] = x / lt;
+                } else {
+                    b[j as usize] = T::one();
+                }
+                self.emit_point_in_face(g, b, false);
+            }
+        }
+    }
+
+    /// Trims `w` against the walks from the endpoints of its edge; false if nothing is left.
+    #[inline]
+    fn trim(&self, w: &mut Window<T>) -> bool {
+        let conn = self.conn;
+        let h = w.he;
+        let l = conn.len[h as usize];
+        let tol = self.tol * l;
+        let dp = self.dist[conn.start(h) as usize];
+        let dq = self.dist[conn.end(h) as usize];
+        if dp.is_finite() {
+            // P beats x iff dp + x < D(x); D(x) - x is non-increasing.
+            if dp + w.b1 < w.dist_at(w.b1) - tol {
+                return false;
+            }
+            if dp + w.b0 < w.dist_at(w.b0) - tol {
+                let c = dp - w.sigma;
+                let den = (c + w.sx) * lit::<T>(2.0);
+                if den.abs() > T::zero() {
+                    let x = (w.sx * w.sx + w.sy * w.sy - c * c) / den;
+                    if x.is_finite() {
+                        w.b0 = x.max(w.b0).min(w.b1);
+                    }
+                }
+            }
+        }
+        if dq.is_finite() {
+            // Q beats x iff dq + (L - x) < D(x); D(x) + x is non-decreasing.
+            if dq + (l - w.b0) < w.dist_at(w.b0) - tol {
+                return false;
+            }
+            if dq + (l - w.b1) < w.dist_at(w.b1) - tol {
+                let c = dq - w.sigma;
+                let sxm = l - w.sx;
+                let den = (c + sxm) * lit::<T>(2.0);
+                if den.abs() > T::zero() {
+                    let y = (sxm * sxm + w.sy * w.sy - c * c) / den;
+                    if y.is_finite() {
+                        w.b1 = (l - y).max(w.b0).min(w.b1);
+                    }
+                }
+            }
+        }
+        w.b1 - w.b0 > tol * lit::<T>(1e-3)
+    }
+
+    /// Trims, filters and enqueues a new window.
+    fn add_window(&mut self, mut w: Window<T>) {
+        let conn = self.conn;
+        let h = w.he;
+        let l = conn.len[h as usize];
+        let tol = self.tol * l;
+        self.stats.windows_created += 1;
+        if w.b0 <= tol {
+            let d = w.dist_at(T::zero());
+            self.update_vertex(conn.start(h), d);
+        }
+        if w.b1 >= l - tol {
+            let d = w.dist_at(l);
+            self.update_vertex(conn.end(h), d);
+        }
+        if !self.trim(&mut w) || w.min_dist() > self.max_distance {
+            self.stats.windows_pruned += 1;
+            return;
+        }
+        w.id = self.next_id;
+        self.next_id = self.next_id.wrapping_add(1);
+        let c = conn.opposite(h);
+        let key = to_f64(w.min_dist());
+        self.pending[c as usize].push(w);
+        self.alive += 1;
+        self.stats.peak_windows = self.stats.peak_windows.max(self.alive);
+        if key < self.pkey[c as usize] {
+            self.pkey[c as usize] = key;
+            self.heap.push(Entry {
+                key,
+                vertex: c,
+                kind: KIND_BATCH,
+            });
+        }
+    }
+
+    fn process_batch(&mut self, c: u32) {
+        let conn = self.conn;
+        let mut batch = std::mem::take(&mut self.pending[c as usize]);
+        self.pkey[c as usize] = f64::INFINITY;
+        self.alive -= batch.len();
+        self.stats.vertex_pops += 1;
+        let mut scratch = std::mem::take(&mut self.scratch);
+        scratch.clear();
+        // Pass 1: retrim, distance to c, best ray per half-edge.
+        for w in batch.iter_mut() {
+            if !self.trim(w) {
+                w.b1 = -self.inf;
+                scratch.push((T::zero(), T::zero()));
+                self.stats.windows_pruned += 1;
+                continue;
+            }
+            let h = w.he as usize;
+            let l = conn.len[h];
+            let [cx, cy] = conn.opp[h];
+            let den = cy - w.sy;
+            let xc = if den > T::zero() {
+                w.sx + (cx - w.sx) * (-w.sy) / den
+            } else {
+                cx
+            };
+            let dc = w.sigma + dist2([cx, cy], [w.sx, w.sy]);
+            scratch.push((xc, dc));
+            let tol = self.tol * l;
+            if xc >= w.b0 - tol && xc <= w.b1 + tol {
+                self.update_vertex(c, dc);
+                let b = &mut self.barrier[h];
+                if dc < b.dist {
+                    *b = Barrier {
+                        z: xc.max(w.b0).min(w.b1),
+                        dist: dc,
+                        owner: w.id,
+                    };
+                }
+            }
+        }
+        // Pass 2: propagate.
+        for (k, w) in batch.iter().enumerate() {
+            if !(w.b1 >= w.b0) {
+                continue;
+            }
+            let (xc, dc) = scratch[k];
+            let b = self.barrier[w.he as usize];
+            let clip = if b.owner != w.id && dc >= b.dist {
+                Some(b.z)
+            } else {
+                None
+            };
+            self.propagate(w, c, xc, clip);
+            if self.keep {
+                self.kept.push(*w);
+            }
+        }
+        batch.clear();
+        if self.pending[c as usize].is_empty() {
+            self.pending[c as usize] = batch;
+        }
+        self.scratch = scratch;
+    }
+
+    /// Crosses the face of `w.he` and creates the children on the two other edges.
+    fn propagate(&mut self, w: &Window<T>, c: u32, xc: T, clip: Option<T>) {
+        let conn = self.conn;
+        self.stats.windows_propagated += 1;
+        let h = w.he;
+        let l = conn.len[h as usize];
+        let [cx, cy] = conn.opp[h as usize];
+        let (sx, sy) = (w.sx, w.sy);
+        let a = conn.start(h);
+        let b = conn.end(h);
+        // Left child: rays entering at u in [b0, min(b1, xc)] leave through edge (c, a).
+        let mut lo = w.b0;
+        let mut hi = w.b1.min(xc);
+        if let Some(z) = clip {
+            hi = hi.min(z);
+        }
+        if lo <= hi {
+            let prev = Connectivity::<T>::prev(h);
+            let lac = conn.len[prev as usize];
+            let norm = (cx * cx + cy * cy).sqrt();
+            if norm > T::zero() {
+                let exit = |u: T| -> T {
+                    if u >= xc {
+                        return T::one();
+                    }
+                    let den = (u - sx) * cy + sy * cx;
+                    if den.abs() > T::zero() {
+                        let t = sy * u / den;
+                        if t.is_finite() {
+                            return t.max(T::zero()).min(T::one());
+                        }
+                    }
+                    T::one()
+                };
+                let t0 = exit(lo);
+                let t1 = exit(hi);
+                let (dx, dy) = (cx / norm, cy / norm);
+                let child = Window {
+                    b0: t0 * lac,
+                    b1: t1 * lac,
+                    sx: sx * dx + sy * dy,
+                    sy: (dx * sy - dy * sx).min(T::zero()),
+                    sigma: w.sigma,
+                    he: conn.twin[prev as usize],
+                    id: 0,
+                };
+                self.child(child, a, c, lac);
+            }
+        }
+        // Right child: rays entering at u in [max(b0, xc), b1] leave through edge (b, c).
+        lo = w.b0.max(xc);
+        hi = w.b1;
+        if let Some(z) = clip {
+            lo = lo.max(z);
+        }
+        if lo <= hi {
+            let next = Connectivity::<T>::next(h);
+            let lbc = conn.len[next as usize];
+            let ex = l - cx;
+            let norm = (ex * ex + cy * cy).sqrt();
+            if norm > T::zero() {
+                let exit = |u: T| -> T {
+                    if u <= xc {
+                        return T::one();
+                    }
+                    let den = (u - sx) * cy + sy * (cx - l);
+                    if den.abs() > T::zero() {
+                        let t = sy * (u - l) / den;
+                        if t.is_finite() {
+                            return t.max(T::zero()).min(T::one());
+                        }
+                    }
+                    T::one()
+                };
+                let t0 = exit(lo);
+                let t1 = exit(hi);
+                let (dx, dy) = (ex / norm, -cy / norm);
+                let (px, py) = (sx - cx, sy - cy);
+                let child = Window {
+                    b0: (T::one() - t0) * lbc,
+                    b1: (T::one() - t1) * lbc,
+                    sx: px * dx + py * dy,
+                    sy: (dx * py - dy * px).min(T::zero()),
+                    sigma: w.sigma,
+                    he: conn.twin[next as usize],
+                    id: 0,
+                };
+                self.child(child, c, b, lbc);
+            }
+        }
+    }
+
+    /// Finishes a child window whose edge runs from `p` to `q` (in the child's orientation).
+    #[inline]
+    fn child(&mut self, w: Window<T>, p: u32, q: u32, l: T) {
+        let tol = self.tol * l;
+        if w.he == NONE {
+            // Boundary edge: only the covered endpoints learn a distance.
+            if w.b0 <= tol {
+                let d = w.dist_at(T::zero());
+                self.update_vertex(p, d);
+            }
+            if w.b1 >= l - tol {
+                let d = w.dist_at(l);
+                self.update_vertex(q, d);
+            }
+            return;
+        }
+        if w.b1 - w.b0 <= tol * lit::<T>(1e-3) {
+            if w.b0 <= tol {
+                let d = w.dist_at(T::zero());
+                self.update_vertex(p, d);
+            }
+            if w.b1 >= l - tol {
+                let d = w.dist_at(l);
+                self.update_vertex(q, d);
+            }
+            self.stats.windows_pruned += 1;
+            return;
+        }
+        self.add_window(w);
+    }
+
+    fn finish(mut self, options: &GeodesicOptions<T>) -> GeodesicField<T> {
+        let inf = self.inf;
+        for d in self.dist.iter_mut() {
+            if *d > self.max_distance {
+                *d = inf;
+            }
+        }
+        let windows = if self.keep {
+            let nh = self.conn.twin.len();
+            let mut start = vec![0u32; nh + 1];
+            for w in &self.kept {
+                start[w.he as usize + 1] += 1;
+            }
+            for i in 0..nh {
+                start[i + 1] += start[i];
+            }
+            let mut fill = start.clone();
+            let mut sorted = self.kept.clone();
+            for w in &self.kept {
+                let k = &mut fill[w.he as usize];
+                sorted[*k as usize] = *w;
+                *k += 1;
+            }
+            Some(KeptWindows {
+                conn: self.conn.clone(),
+                start,
+                windows: sorted,
+                points: std::mem::take(&mut self.points),
+                max_distance: options.max_distance,
+            })
+        } else {
+            None
+        };
+        GeodesicField {
+            distances: self.dist,
+            stats: self.stats,
+            windows,
+        }
+    }
+}
