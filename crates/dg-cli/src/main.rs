@@ -1,1 +1,3 @@
+//! `dg`: nearly smooth differential operators on mesh files (command-line interface; in progress).
+
 fn main() {}
