@@ -1,0 +1,602 @@
+//! Connectivity of a validated manifold triangle mesh in flat arrays.
+//!
+//! # Layout
+//! Half-edge `h = 3f + k` runs from corner `k` to corner `k + 1 (mod 3)` of face `f`, so
+//! `next`, `prev` and the face of a half-edge are arithmetic; only the `twin` (the opposite
+//! half-edge in the neighbouring face, or none on the boundary) is stored. Per-vertex data (the
+//! faces and the neighbours of the CCW fan) are compressed-sparse-row arrays: one offset array
+//! and one flat value array, no per-vertex allocation.
+//!
+//! # Construction
+//! Half-edges are bucketed by origin vertex with a counting sort (linear time, no hashing). The
+//! twin of `a→b` is found by scanning the (short) outgoing list of `b` for the destination `a`;
+//! the same scan counts duplicates, which reveals non-manifold edges and flipped faces. The fans
+//! are then walked vertex by vertex in parallel (rayon), each vertex writing into its own slice
+//! of the flat arrays, so the result is identical to a sequential build.
+
+use crate::{EdgeId, FaceId, MeshError, VertexId};
+use rayon::prelude::*;
+
+/// Marks "no half-edge" (boundary) in the twin array.
+const NONE: u32 = u32::MAX;
+/// Temporary twin marker: the edge has more than two faces.
+const ERR_NON_MANIFOLD: u32 = u32::MAX - 1;
+/// Temporary twin marker: two faces traverse the edge in the same direction.
+const ERR_ORIENTATION: u32 = u32::MAX - 2;
+/// Largest number of faces accepted (the half-edge ids `3f + k` must stay below the markers).
+pub(crate) const MAX_FACES: usize = (u32::MAX as usize - 3) / 3;
+/// Largest number of vertices accepted.
+pub(crate) const MAX_VERTICES: usize = u32::MAX as usize - 1;
+/// Vertices handled per parallel task when walking fans.
+const VERTEX_BLOCK: usize = 2048;
+
+#[inline(always)]
+fn next_he(h: u32) -> u32 {
+    if h % 3 == 2 { h - 2 } else { h + 1 }
+}
+
+#[inline(always)]
+fn prev_he(h: u32) -> u32 {
+    if h.is_multiple_of(3) { h + 2 } else { h - 1 }
+}
+
+/// Connectivity of a [`TriMesh`](crate::TriMesh): vertex fans, face neighbours, edges, boundary
+/// loops, components, Euler characteristic and genus.
+///
+/// Obtained from [`TriMesh::topology`](crate::TriMesh::topology); it only exists for meshes
+/// that passed validation (every edge has one or two faces, consistently oriented, and the faces
+/// around every vertex form a single fan).
+///
+/// # Fans
+/// For an interior vertex of valence `h` the fan lists its `h` neighbours counter-clockwise
+/// (seen from outside, i.e. around the face normals), and face `m` of
+/// [`vertex_faces`](Self::vertex_faces) is the face `(v, fan[m], fan[(m+1) % h])`. The fan starts
+/// at the destination of the vertex's lowest-numbered outgoing half-edge, i.e. its corner successor in the
+/// lowest-numbered face that contains it.
+///
+/// For a boundary vertex with `h` faces the fan has `h + 1` neighbours: it starts at the
+/// boundary neighbour `fan[0]` such that `(v, fan[0])` is a boundary edge with the first face on
+/// its left, and ends at the other boundary neighbour `fan[h]`; face `m` is
+/// `(v, fan[m], fan[m+1])`. An isolated vertex has an empty fan and is not a boundary vertex.
+///
+/// ```
+/// use dg_mesh::{TriMesh, VertexId};
+/// use dg_core::Vector3;
+/// // A square split into two triangles: (0,1,2) and (0,2,3).
+/// let p = vec![
+///     Vector3::new(0.0, 0.0, 0.0), Vector3::new(1.0, 0.0, 0.0),
+///     Vector3::new(1.0, 1.0, 0.0), Vector3::new(0.0, 1.0, 0.0),
+/// ];
+/// let mesh = TriMesh::try_new(p, vec![[0, 1, 2], [0, 2, 3]])?;
+/// let topo = mesh.topology();
+/// assert!(topo.is_boundary_vertex(VertexId(0)));
+/// assert_eq!(topo.vertex_fan(VertexId(0)), &[VertexId(1), VertexId(2), VertexId(3)]);
+/// assert_eq!(topo.n_edges(), 5);
+/// assert_eq!(topo.euler_characteristic(), 1);
+/// assert_eq!(topo.genus(), Some(0));
+/// # Ok::<(), dg_mesh::MeshError>(())
+/// ```
+#[derive(Clone, Debug)]
+pub struct Topology {
+    n_vertices: usize,
+    n_faces: usize,
+    /// Per half-edge: the opposite half-edge, or `NONE`.
+    twin: Vec<u32>,
+    /// Per half-edge: its undirected edge.
+    he_edge: Vec<u32>,
+    /// Per edge: its first half-edge (the one with the smaller id).
+    edge_he: Vec<u32>,
+    /// Per edge: its two vertices (origin and destination of its first half-edge).
+    edge_vertices: Vec<[VertexId; 2]>,
+    /// CSR offsets (n_vertices + 1) into `vertex_faces`.
+    face_offsets: Vec<u32>,
+    vertex_faces: Vec<FaceId>,
+    /// CSR offsets (n_vertices + 1) into `fan`.
+    fan_offsets: Vec<u32>,
+    fan: Vec<VertexId>,
+    boundary: Vec<bool>,
+    boundary_loops: Vec<Vec<VertexId>>,
+    n_boundary_edges: usize,
+    component: Vec<u32>,
+    n_components: usize,
+}
+
+/// A block of consecutive vertices and the parts of the flat fan arrays they own.
+struct FanBlock<'a> {
+    first: usize,
+    end: usize,
+    faces: &'a mut [FaceId],
+    fan: &'a mut [VertexId],
+}
+
+impl Topology {
+    /// Builds the connectivity of `faces` over `n_vertices` vertices.
+    ///
+    /// The indices must already be checked (in range, no repeats); [`TriMesh::try_new`]
+    /// does that before calling this.
+    ///
+    /// # Errors
+    /// [`MeshError::NonManifoldEdge`], [`MeshError::InconsistentOrientation`],
+    /// [`MeshError::NonManifoldVertex`], each for the element with the smallest id.
+    ///
+    /// [`TriMesh::try_new`]: crate::TriMesh::try_new
+    pub(crate) fn build(n_vertices: usize, faces: &[[u32; 3]]) -> Result<Self, MeshError> {
+        let n_faces = faces.len();
+        let nh = 3 * n_faces;
+        let origin = |h: u32| faces[(h / 3) as usize][(h % 3) as usize];
+        let dest = |h: u32| origin(next_he(h));
+
+        // 1. Bucket half-edges by origin (counting sort; buckets stay sorted by half-edge id).
+        let mut out_offsets = vec![0u32; n_vertices + 1];
+        for f in faces {
+            for &v in f {
+                out_offsets[v as usize + 1] += 1;
+            }
+        }
+        for v in 0..n_vertices {
+            out_offsets[v + 1] += out_offsets[v];
+        }
+        let mut cursor: Vec<u32> = out_offsets[..n_vertices].to_vec();
+        let mut out_he = vec![0u32; nh];
+        let mut out_dest = vec![0u32; nh];
+        for (f, tri) in faces.iter().enumerate() {
+            for k in 0..3 {
+                let v = tri[k] as usize;
+                let slot = cursor[v] as usize;
+                cursor[v] += 1;
+                out_he[slot] = (3 * f + k) as u32;
+                out_dest[slot] = tri[(k + 1) % 3];
+            }
+        }
+        drop(cursor);
+        let out_range =
+            |v: u32| out_offsets[v as usize] as usize..out_offsets[v as usize + 1] as usize;
+
+        // 2. Twins, with duplicate counting.
+        let twin: Vec<u32> = (0..nh as u32)
+            .into_par_iter()
+            .map(|h| {
+                let (a, b) = (origin(h), dest(h));
+                let n_ab = out_range(a).filter(|&i| out_dest[i] == b).count();
+                let mut n_ba = 0;
+                let mut t = NONE;
+                for i in out_range(b) {
+                    if out_dest[i] == a {
+                        n_ba += 1;
+                        t = out_he[i];
+                    }
+                }
+                if n_ab + n_ba > 2 {
+                    ERR_NON_MANIFOLD
+                } else if n_ab > 1 {
+                    ERR_ORIENTATION
+                } else {
+                    t
+                }
+            })
+            .collect();
+        if let Some(h) = twin
+            .par_iter()
+            .position_first(|&t| t == ERR_NON_MANIFOLD || t == ERR_ORIENTATION)
+        {
+            let h = h as u32;
+            let (a, b) = (origin(h), dest(h));
+            let same: Vec<u32> = out_range(a)
+                .filter(|&i| out_dest[i] == b)
+                .map(|i| out_he[i])
+                .collect();
+            let n_ba = out_range(b).filter(|&i| out_dest[i] == a).count();
+            return Err(if twin[h as usize] == ERR_NON_MANIFOLD {
+                MeshError::NonManifoldEdge {
+                    edge: [VertexId(a.min(b)), VertexId(a.max(b))],
+                    n_faces: same.len() + n_ba,
+                }
+            } else {
+                let other = same.iter().copied().find(|&g| g != h).unwrap_or(h);
+                MeshError::InconsistentOrientation {
+                    face: FaceId(h.min(other) / 3),
+                    other: FaceId(h.max(other) / 3),
+                    edge: [VertexId(a), VertexId(b)],
+                }
+            });
+        }
+
+        // 3. Boundary flags and fan offsets.
+        let boundary: Vec<bool> = (0..n_vertices as u32)
+            .into_par_iter()
+            .map(|v| out_range(v).any(|i| twin[out_he[i] as usize] == NONE))
+            .collect();
+        let mut fan_offsets = vec![0u32; n_vertices + 1];
+        for v in 0..n_vertices {
+            let deg = out_offsets[v + 1] - out_offsets[v];
+            fan_offsets[v + 1] = fan_offsets[v] + deg + u32::from(boundary[v]);
+        }
+
+        // 4. Walk the fans, each block of vertices into its own slices.
+        let mut vertex_faces = vec![FaceId(0); nh];
+        let mut fan = vec![VertexId(0); fan_offsets[n_vertices] as usize];
+        let mut blocks = Vec::with_capacity(n_vertices / VERTEX_BLOCK + 1);
+        {
+            let (mut faces_rest, mut fan_rest) = (&mut vertex_faces[..], &mut fan[..]);
+            let mut first = 0;
+            while first < n_vertices {
+                let end = (first + VERTEX_BLOCK).min(n_vertices);
+                let n_f = (out_offsets[end] - out_offsets[first]) as usize;
+                let n_n = (fan_offsets[end] - fan_offsets[first]) as usize;
+                let (bf, rf) = std::mem::take(&mut faces_rest).split_at_mut(n_f);
+                let (bn, rn) = std::mem::take(&mut fan_rest).split_at_mut(n_n);
+                faces_rest = rf;
+                fan_rest = rn;
+                blocks.push(FanBlock {
+                    first,
+                    end,
+                    faces: bf,
+                    fan: bn,
+                });
+                first = end;
+            }
+        }
+        let walk_error = blocks
+            .into_par_iter()
+            .map(|block| {
+                let mut f_pos = 0usize;
+                let mut n_pos = 0usize;
+                for v in block.first..block.end {
+                    let outs = &out_he[out_range(v as u32)];
+                    let deg = outs.len();
+                    let n_fan = deg + usize::from(boundary[v]);
+                    let fs = &mut block.faces[f_pos..f_pos + deg];
+                    let ns = &mut block.fan[n_pos..n_pos + n_fan];
+                    f_pos += deg;
+                    n_pos += n_fan;
+                    if deg == 0 {
+                        continue;
+                    }
+                    let start = if boundary[v] {
+                        match outs.iter().copied().find(|&h| twin[h as usize] == NONE) {
+                            Some(h) => h,
+                            None => outs[0],
+                        }
+                    } else {
+                        outs[0]
+                    };
+                    let mut h = start;
+                    let mut count = 0;
+                    let ok = loop {
+                        fs[count] = FaceId(h / 3);
+                        ns[count] = VertexId(dest(h));
+                        count += 1;
+                        let p = prev_he(h);
+                        let t = twin[p as usize];
+                        if t == NONE {
+                            if boundary[v] && count == deg {
+                                ns[count] = VertexId(origin(p));
+                                break true;
+                            }
+                            break false;
+                        }
+                        if t == start {
+                            break !boundary[v] && count == deg;
+                        }
+                        if count == deg {
+                            break false;
+                        }
+                        h = t;
+                    };
+                    if !ok {
+                        return Some(MeshError::NonManifoldVertex {
+                            vertex: VertexId(v as u32),
+                            n_fans: count_fans(outs, &twin).max(2),
+                        });
+                    }
+                }
+                None
+            })
+            .find_first(Option::is_some)
+            .flatten();
+        if let Some(err) = walk_error {
+            return Err(err);
+        }
+
+        // 5. Edges: the first half-edge of each pair names the edge.
+        let mut he_edge = vec![0u32; nh];
+        let mut edge_he = Vec::with_capacity(nh / 2 + 1);
+        for h in 0..nh as u32 {
+            let t = twin[h as usize];
+            if t == NONE || h < t {
+                he_edge[h as usize] = edge_he.len() as u32;
+                edge_he.push(h);
+            }
+        }
+        for h in 0..nh {
+            let t = twin[h];
+            if t != NONE && (t as usize) < h {
+                he_edge[h] = he_edge[t as usize];
+            }
+        }
+        let edge_vertices: Vec<[VertexId; 2]> = edge_he
+            .par_iter()
+            .map(|&h| [VertexId(origin(h)), VertexId(dest(h))])
+            .collect();
+        let n_boundary_edges = twin.par_iter().filter(|&&t| t == NONE).count();
+
+        // 6. Boundary loops, each starting at its smallest vertex, interior on the left.
+        let mut boundary_loops = Vec::new();
+        if n_boundary_edges > 0 {
+            let mut visited = vec![false; n_vertices];
+            let boundary_out = |v: u32| {
+                out_range(v)
+                    .map(|i| out_he[i])
+                    .find(|&h| twin[h as usize] == NONE)
+            };
+            for s in 0..n_vertices {
+                if !boundary[s] || visited[s] {
+                    continue;
+                }
+                let mut lp = Vec::new();
+                let mut v = s as u32;
+                while let Some(h) = boundary_out(v) {
+                    if visited[v as usize] {
+                        break;
+                    }
+                    visited[v as usize] = true;
+                    lp.push(VertexId(v));
+                    v = dest(h);
+                }
+                boundary_loops.push(lp);
+            }
+        }
+
+        // 7. Connected components (union-find over edges), labelled by smallest vertex.
+        let mut parent: Vec<u32> = (0..n_vertices as u32).collect();
+        fn find(parent: &mut [u32], mut x: u32) -> u32 {
+            while parent[x as usize] != x {
+                let gp = parent[parent[x as usize] as usize];
+                parent[x as usize] = gp;
+                x = gp;
+            }
+            x
+        }
+        for e in &edge_vertices {
+            let (ra, rb) = (find(&mut parent, e[0].0), find(&mut parent, e[1].0));
+            if ra != rb {
+                let (lo, hi) = (ra.min(rb), ra.max(rb));
+                parent[hi as usize] = lo;
+            }
+        }
+        let mut component = vec![0u32; n_vertices];
+        let mut label = vec![NONE; n_vertices];
+        let mut n_components = 0usize;
+        for v in 0..n_vertices {
+            let r = find(&mut parent, v as u32) as usize;
+            if label[r] == NONE {
+                label[r] = n_components as u32;
+                n_components += 1;
+            }
+            component[v] = label[r];
+        }
+
+        Ok(Self {
+            n_vertices,
+            n_faces,
+            twin,
+            he_edge,
+            edge_he,
+            edge_vertices,
+            face_offsets: out_offsets,
+            vertex_faces,
+            fan_offsets,
+            fan,
+            boundary,
+            boundary_loops,
+            n_boundary_edges,
+            component,
+            n_components,
+        })
+    }
+
+    /// Number of vertices (including isolated ones).
+    pub fn n_vertices(&self) -> usize {
+        self.n_vertices
+    }
+
+    /// Number of faces.
+    pub fn n_faces(&self) -> usize {
+        self.n_faces
+    }
+
+    /// Number of undirected edges.
+    pub fn n_edges(&self) -> usize {
+        self.edge_he.len()
+    }
+
+    /// Number of boundary edges (edges with a single face).
+    pub fn n_boundary_edges(&self) -> usize {
+        self.n_boundary_edges
+    }
+
+    /// The 1-ring neighbours of `v` in counter-clockwise order (see the type docs for where the
+    /// fan starts). For a boundary vertex the fan starts and ends at its two boundary
+    /// neighbours and has one more entry than [`vertex_faces`](Self::vertex_faces).
+    ///
+    /// # Panics
+    /// If `v` is not a vertex of the mesh.
+    pub fn vertex_fan(&self, v: VertexId) -> &[VertexId] {
+        let i = v.index();
+        &self.fan[self.fan_offsets[i] as usize..self.fan_offsets[i + 1] as usize]
+    }
+
+    /// The faces around `v`, counter-clockwise: face `m` lies between `fan[m]` and `fan[m+1]`
+    /// (cyclically for an interior vertex).
+    ///
+    /// # Panics
+    /// If `v` is not a vertex of the mesh.
+    pub fn vertex_faces(&self, v: VertexId) -> &[FaceId] {
+        let i = v.index();
+        &self.vertex_faces[self.face_offsets[i] as usize..self.face_offsets[i + 1] as usize]
+    }
+
+    /// Number of faces around `v` (equal to the number of neighbours for an interior vertex,
+    /// one less for a boundary vertex).
+    ///
+    /// # Panics
+    /// If `v` is not a vertex of the mesh.
+    pub fn vertex_degree(&self, v: VertexId) -> usize {
+        let i = v.index();
+        (self.face_offsets[i + 1] - self.face_offsets[i]) as usize
+    }
+
+    /// Whether `v` lies on the boundary (has a boundary edge).
+    ///
+    /// # Panics
+    /// If `v` is not a vertex of the mesh.
+    pub fn is_boundary_vertex(&self, v: VertexId) -> bool {
+        self.boundary[v.index()]
+    }
+
+    /// Whether no face uses `v`.
+    ///
+    /// # Panics
+    /// If `v` is not a vertex of the mesh.
+    pub fn is_isolated_vertex(&self, v: VertexId) -> bool {
+        self.vertex_degree(v) == 0
+    }
+
+    /// The faces across the edges `(v0,v1)`, `(v1,v2)`, `(v2,v0)` of `f` (`None` on the
+    /// boundary).
+    ///
+    /// # Panics
+    /// If `f` is not a face of the mesh.
+    pub fn face_neighbours(&self, f: FaceId) -> [Option<FaceId>; 3] {
+        let b = 3 * f.index();
+        std::array::from_fn(|k| {
+            let t = self.twin[b + k];
+            (t != NONE).then_some(FaceId(t / 3))
+        })
+    }
+
+    /// The face across local edge `k` of `f` (edge `k` runs from corner `k` to corner
+    /// `k + 1 mod 3`) and the local index of the same edge in that face, or `None` on the
+    /// boundary. In the neighbour the edge is traversed in the opposite direction.
+    ///
+    /// # Panics
+    /// If `f` is not a face or `k > 2`.
+    pub fn across_edge(&self, f: FaceId, k: usize) -> Option<(FaceId, usize)> {
+        assert!(k < 3, "local edge index {k} out of range 0..3");
+        let t = self.twin[3 * f.index() + k];
+        (t != NONE).then_some((FaceId(t / 3), (t % 3) as usize))
+    }
+
+    /// The edges `(v0,v1)`, `(v1,v2)`, `(v2,v0)` of `f`.
+    ///
+    /// # Panics
+    /// If `f` is not a face of the mesh.
+    pub fn face_edges(&self, f: FaceId) -> [EdgeId; 3] {
+        let b = 3 * f.index();
+        std::array::from_fn(|k| EdgeId(self.he_edge[b + k]))
+    }
+
+    /// The two vertices of edge `e`, in the direction of its first face (the one with the
+    /// smaller id).
+    ///
+    /// # Panics
+    /// If `e` is not an edge of the mesh.
+    pub fn edge_vertices(&self, e: EdgeId) -> [VertexId; 2] {
+        self.edge_vertices[e.index()]
+    }
+
+    /// All edges as vertex pairs (index = [`EdgeId`]).
+    pub fn edges(&self) -> &[[VertexId; 2]] {
+        &self.edge_vertices
+    }
+
+    /// The faces of edge `e`: the first one (smaller id, traversing the edge as
+    /// [`edge_vertices`](Self::edge_vertices) lists it) and the other one, if any.
+    ///
+    /// # Panics
+    /// If `e` is not an edge of the mesh.
+    pub fn edge_faces(&self, e: EdgeId) -> (FaceId, Option<FaceId>) {
+        let h = self.edge_he[e.index()];
+        let t = self.twin[h as usize];
+        (FaceId(h / 3), (t != NONE).then_some(FaceId(t / 3)))
+    }
+
+    /// Whether edge `e` has a single face.
+    ///
+    /// # Panics
+    /// If `e` is not an edge of the mesh.
+    pub fn is_boundary_edge(&self, e: EdgeId) -> bool {
+        self.twin[self.edge_he[e.index()] as usize] == NONE
+    }
+
+    /// The boundary loops. Each loop starts at its smallest vertex and follows the boundary
+    /// with the surface on its left (the direction of the faces' own boundary edges), so a
+    /// hole in a CCW mesh is traversed clockwise seen from outside. Loops are sorted by their
+    /// first vertex.
+    pub fn boundary_loops(&self) -> &[Vec<VertexId>] {
+        &self.boundary_loops
+    }
+
+    /// Number of connected components of the vertex–edge graph (an isolated vertex is a
+    /// component of its own).
+    pub fn n_components(&self) -> usize {
+        self.n_components
+    }
+
+    /// The component of `v`, numbered `0..n_components` in the order of each component's
+    /// smallest vertex.
+    ///
+    /// # Panics
+    /// If `v` is not a vertex of the mesh.
+    pub fn vertex_component(&self, v: VertexId) -> usize {
+        self.component[v.index()] as usize
+    }
+
+    /// Euler characteristic `χ = V − E + F` (isolated vertices included in `V`).
+    pub fn euler_characteristic(&self) -> i64 {
+        self.n_vertices as i64 - self.n_edges() as i64 + self.n_faces as i64
+    }
+
+    /// Genus `g` of a connected orientable surface with `b` boundary loops, from
+    /// `χ = 2 − 2g − b`. `None` when the mesh has more than one component (isolated vertices
+    /// count) or when `2 − χ − b` is not a non-negative even number.
+    pub fn genus(&self) -> Option<i64> {
+        if self.n_components != 1 {
+            return None;
+        }
+        let twice = 2 - self.euler_characteristic() - self.boundary_loops.len() as i64;
+        (twice >= 0 && twice % 2 == 0).then_some(twice / 2)
+    }
+}
+
+/// Counts the separate fans of faces around a vertex from its outgoing half-edges (slow path,
+/// only used to describe a non-manifold vertex).
+fn count_fans(outs: &[u32], twin: &[u32]) -> usize {
+    let mut visited = vec![false; outs.len()];
+    let slot = |h: u32| outs.iter().position(|&o| o == h);
+    let mut n_fans = 0;
+    let walk = |start_idx: usize, visited: &mut Vec<bool>| {
+        let mut i = start_idx;
+        loop {
+            visited[i] = true;
+            let t = twin[prev_he(outs[i]) as usize];
+            match (t != NONE).then(|| slot(t)).flatten() {
+                Some(j) if !visited[j] => i = j,
+                _ => break,
+            }
+        }
+    };
+    for i in 0..outs.len() {
+        if !visited[i] && twin[outs[i] as usize] == NONE {
+            n_fans += 1;
+            walk(i, &mut visited);
+        }
+    }
+    for i in 0..outs.len() {
+        if !visited[i] {
+            n_fans += 1;
+            walk(i, &mut visited);
+        }
+    }
+    n_fans
+}

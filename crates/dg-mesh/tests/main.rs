@@ -1,0 +1,7 @@
+//! Integration tests of dg-mesh (one test binary; one module per topic).
+
+mod common;
+mod generators;
+mod topology;
+mod validation;
+mod io;
