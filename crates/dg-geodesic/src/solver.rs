@@ -84,6 +84,8 @@ pub struct GeodesicStats {
     pub pseudo_sources: usize,
     /// Vertices popped from the priority queue (batches processed).
     pub vertex_pops: usize,
+    /// Windows stored on the edges at the end (memory: about 48 bytes each for `f64`).
+    pub windows_stored: usize,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -428,6 +430,93 @@ impl<T: Real> GeodesicField<T> {
     }
 }
 
+/// Removes from the ends of `a` the parts of the overlap where `b` is shorter:
+/// `D_b(x) < D_a(x) - margin` (a negative `margin` also removes near-ties). Interior pieces are
+/// kept (conservative). Returns false if nothing of `a` is left.
+fn trim_pair<T: Real>(a: &mut Window<T>, b: &Window<T>, tol: T, margin: T) -> bool {
+    let lo = a.b0.max(b.b0);
+    let hi = a.b1.min(b.b1);
+    if lo > hi {
+        return true;
+    }
+    // Break points: roots of D_a = D_b in (lo, hi).
+    let mut pts = [lo, hi, hi, hi];
+    let mut n = 1;
+    let k = b.sigma - a.sigma;
+    let alpha = (b.sx - a.sx) * lit::<T>(2.0);
+    let beta = a.sx * a.sx + a.sy * a.sy - b.sx * b.sx - b.sy * b.sy - k * k;
+    let k4 = k * k * lit::<T>(4.0);
+    let qa = alpha * alpha - k4;
+    let qb = alpha * beta * lit::<T>(2.0) + k4 * b.sx * lit::<T>(2.0);
+    let qc = beta * beta - k4 * (b.sx * b.sx + b.sy * b.sy);
+    let scale = qa.abs().max(qb.abs()).max(qc.abs());
+    if scale > T::zero() {
+        if qa.abs() > scale * dg_core::epsilon::<T>() * lit::<T>(16.0) {
+            let disc = qb * qb - qa * qc * lit::<T>(4.0);
+            if disc >= T::zero() {
+                let sq = disc.sqrt();
+                // Numerically stable pair of roots.
+                let q = if qb >= T::zero() {
+                    -(qb + sq) * lit::<T>(0.5)
+                } else {
+                    (sq - qb) * lit::<T>(0.5)
+                };
+                for r in [q / qa, if q != T::zero() { qc / q } else { q / qa }] {
+                    if r.is_finite() && r > lo && r < hi {
+                        pts[n] = r;
+                        n += 1;
+                    }
+                }
+            }
+        } else if qb.abs() > T::zero() {
+            let r = -qc / qb;
+            if r.is_finite() && r > lo && r < hi {
+                pts[n] = r;
+                n += 1;
+            }
+        }
+    }
+    pts[n] = hi;
+    n += 1;
+    let p = &mut pts[..n];
+    p.sort_by(|x, y| x.partial_cmp(y).unwrap_or(Ordering::Equal));
+    let beaten = |x: T| b.dist_at(x) < a.dist_at(x) - margin;
+    let beaten_end = |x: T| b.dist_at(x) <= a.dist_at(x) + tol;
+    let half = lit::<T>(0.5);
+    // Sub-interval i = [p[i], p[i+1]] is beaten if beaten at its midpoint and not clearly
+    // winning at its ends.
+    let m = n - 1;
+    let mut bad = [false; 3];
+    for i in 0..m {
+        let (x0, x1) = (p[i], p[i + 1]);
+        bad[i] = beaten((x0 + x1) * half) && beaten_end(x0) && beaten_end(x1);
+    }
+    let left_open = lo <= a.b0;
+    let right_open = hi >= a.b1;
+    if left_open && right_open && bad[..m].iter().all(|x| *x) {
+        return false;
+    }
+    if left_open {
+        let mut i = 0;
+        while i < m && bad[i] {
+            i += 1;
+        }
+        if i > 0 {
+            a.b0 = p[i];
+        }
+    }
+    if right_open {
+        let mut i = m;
+        while i > 0 && bad[i - 1] {
+            i -= 1;
+        }
+        if i < m {
+            a.b1 = p[i];
+        }
+    }
+    a.b1 >= a.b0
+}
+
 #[inline(always)]
 fn dist2<T: Real>(a: [T; 2], b: [T; 2]) -> T {
     let dx = a[0] - b[0];
@@ -442,7 +531,9 @@ struct Run<'a, T> {
     max_distance: T,
     dist: Vec<T>,
     emitted: Vec<T>,
-    pending: Vec<Vec<Window<T>>>,
+    /// Windows of every half-edge; `done[h]` of them have been propagated.
+    edge_win: Vec<Vec<Window<T>>>,
+    done: Vec<u32>,
     pkey: Vec<f64>,
     barrier: Vec<Barrier<T>>,
     heap: BinaryHeap<Entry>,
@@ -450,11 +541,10 @@ struct Run<'a, T> {
     alive: usize,
     next_id: u32,
     keep: bool,
-    kept: Vec<Window<T>>,
     points: Vec<FacePoint<T>>,
     vertex_sources: Vec<u32>,
     point_sources: Vec<(u32, [T; 3])>,
-    scratch: Vec<(T, T)>,
+    scratch: Vec<Window<T>>,
 }
 
 impl<'a, T: Real> Run<'a, T> {
@@ -469,7 +559,8 @@ impl<'a, T: Real> Run<'a, T> {
             max_distance: options.max_distance.unwrap_or(inf),
             dist: vec![inf; nv],
             emitted: vec![inf; nv],
-            pending: vec![Vec::new(); nv],
+            edge_win: vec![Vec::new(); nh],
+            done: vec![0; nh],
             pkey: vec![f64::INFINITY; nv],
             barrier: vec![
                 Barrier {
@@ -484,7 +575,6 @@ impl<'a, T: Real> Run<'a, T> {
             alive: 0,
             next_id: 0,
             keep: options.keep_windows,
-            kept: Vec::new(),
             points: Vec::new(),
             vertex_sources: Vec::new(),
             point_sources: Vec::new(),
@@ -727,11 +817,32 @@ impl<'a, T: Real> Run<'a, T> {
             self.stats.windows_pruned += 1;
             return;
         }
+        // Pairwise checks against the windows already on this half-edge.
+        let hu = h as usize;
+        let done = self.done[hu] as usize;
+        let list = &mut self.edge_win[hu];
+        let min_width = tol * lit::<T>(1e-3);
+        for (k, o) in list.iter_mut().enumerate() {
+            if !(o.b1 >= o.b0) || o.b1 < w.b0 || o.b0 > w.b1 {
+                continue;
+            }
+            // The new window loses ties (near-duplicates), the old one only strict defeats.
+            if !trim_pair(&mut w, o, tol, -tol * lit::<T>(1e-2)) || w.b1 - w.b0 <= min_width {
+                self.stats.windows_pruned += 1;
+                return;
+            }
+            if k >= done && (!trim_pair(o, &w, tol, tol) || o.b1 - o.b0 <= min_width) {
+                o.b1 = -self.inf;
+                o.b0 = self.inf;
+                self.alive -= 1;
+                self.stats.windows_pruned += 1;
+            }
+        }
         w.id = self.next_id;
         self.next_id = self.next_id.wrapping_add(1);
         let c = conn.opposite(h);
         let key = to_f64(w.min_dist());
-        self.pending[c as usize].push(w);
+        list.push(w);
         self.alive += 1;
         self.stats.peak_windows = self.stats.peak_windows.max(self.alive);
         if key < self.pkey[c as usize] {
@@ -746,64 +857,81 @@ impl<'a, T: Real> Run<'a, T> {
 
     fn process_batch(&mut self, c: u32) {
         let conn = self.conn;
-        let mut batch = std::mem::take(&mut self.pending[c as usize]);
         self.pkey[c as usize] = f64::INFINITY;
-        self.alive -= batch.len();
         self.stats.vertex_pops += 1;
         let mut scratch = std::mem::take(&mut self.scratch);
-        scratch.clear();
         // Pass 1: retrim, distance to c, best ray per half-edge.
-        for w in batch.iter_mut() {
-            if !self.trim(w) {
-                w.b1 = -self.inf;
-                scratch.push((T::zero(), T::zero()));
-                self.stats.windows_pruned += 1;
-                continue;
-            }
-            let h = w.he as usize;
+        for &corner in conn.corners(c as usize) {
+            let h = (3 * (corner / 3) + (corner + 1) % 3) as usize;
             let l = conn.len[h];
             let [cx, cy] = conn.opp[h];
-            let den = cy - w.sy;
-            let xc = if den > T::zero() {
-                w.sx + (cx - w.sx) * (-w.sy) / den
-            } else {
-                cx
-            };
-            let dc = w.sigma + dist2([cx, cy], [w.sx, w.sy]);
-            scratch.push((xc, dc));
             let tol = self.tol * l;
-            if xc >= w.b0 - tol && xc <= w.b1 + tol {
-                self.update_vertex(c, dc);
-                let b = &mut self.barrier[h];
-                if dc < b.dist {
-                    *b = Barrier {
-                        z: xc.max(w.b0).min(w.b1),
-                        dist: dc,
-                        owner: w.id,
-                    };
+            for k in self.done[h] as usize..self.edge_win[h].len() {
+                let mut w = self.edge_win[h][k];
+                if !(w.b1 >= w.b0) {
+                    continue;
+                }
+                if !self.trim(&mut w) {
+                    w.b1 = -self.inf;
+                    w.b0 = self.inf;
+                    self.edge_win[h][k] = w;
+                    self.alive -= 1;
+                    self.stats.windows_pruned += 1;
+                    continue;
+                }
+                self.edge_win[h][k] = w;
+                let den = cy - w.sy;
+                let xc = if den > T::zero() {
+                    w.sx + (cx - w.sx) * (-w.sy) / den
+                } else {
+                    cx
+                };
+                if xc >= w.b0 - tol && xc <= w.b1 + tol {
+                    let dc = w.sigma + dist2([cx, cy], [w.sx, w.sy]);
+                    self.update_vertex(c, dc);
+                    let b = &mut self.barrier[h];
+                    if dc < b.dist {
+                        *b = Barrier {
+                            z: xc.max(w.b0).min(w.b1),
+                            dist: dc,
+                            owner: w.id,
+                        };
+                    }
                 }
             }
         }
         // Pass 2: propagate.
-        for (k, w) in batch.iter().enumerate() {
-            if !(w.b1 >= w.b0) {
+        for &corner in conn.corners(c as usize) {
+            let h = (3 * (corner / 3) + (corner + 1) % 3) as usize;
+            let start = self.done[h] as usize;
+            let end = self.edge_win[h].len();
+            if start == end {
                 continue;
             }
-            let (xc, dc) = scratch[k];
-            let b = self.barrier[w.he as usize];
-            let clip = if b.owner != w.id && dc >= b.dist {
-                Some(b.z)
-            } else {
-                None
-            };
-            self.propagate(w, c, xc, clip);
-            if self.keep {
-                self.kept.push(*w);
+            let [cx, cy] = conn.opp[h];
+            let b = self.barrier[h];
+            scratch.clear();
+            scratch.extend_from_slice(&self.edge_win[h][start..end]);
+            for w in scratch.iter() {
+                if !(w.b1 >= w.b0) {
+                    continue;
+                }
+                self.alive -= 1;
+                let den = cy - w.sy;
+                let xc = if den > T::zero() {
+                    w.sx + (cx - w.sx) * (-w.sy) / den
+                } else {
+                    cx
+                };
+                let dc = w.sigma + dist2([cx, cy], [w.sx, w.sy]);
+                let clip = if b.owner != w.id && dc >= b.dist {
+                    Some(b.z)
+                } else {
+                    None
+                };
+                self.propagate(w, c, xc, clip);
             }
-        }
-        batch.clear();
-        if self.pending[c as usize].is_empty() {
-            self.pending[c as usize] = batch;
+            self.done[h] = end as u32;
         }
         self.scratch = scratch;
     }
@@ -938,21 +1066,19 @@ impl<'a, T: Real> Run<'a, T> {
                 *d = inf;
             }
         }
+        let mut stored = 0usize;
+        for list in &self.edge_win {
+            stored += list.iter().filter(|w| w.b1 >= w.b0).count();
+        }
+        self.stats.windows_stored = stored;
         let windows = if self.keep {
             let nh = self.conn.twin.len();
-            let mut start = vec![0u32; nh + 1];
-            for w in &self.kept {
-                start[w.he as usize + 1] += 1;
-            }
-            for i in 0..nh {
-                start[i + 1] += start[i];
-            }
-            let mut fill = start.clone();
-            let mut sorted = self.kept.clone();
-            for w in &self.kept {
-                let k = &mut fill[w.he as usize];
-                sorted[*k as usize] = *w;
-                *k += 1;
+            let mut start = Vec::with_capacity(nh + 1);
+            let mut sorted = Vec::with_capacity(stored);
+            start.push(0u32);
+            for list in &self.edge_win {
+                sorted.extend(list.iter().filter(|w| w.b1 >= w.b0).copied());
+                start.push(sorted.len() as u32);
             }
             Some(KeptWindows {
                 conn: self.conn.clone(),
