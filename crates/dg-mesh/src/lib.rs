@@ -7,6 +7,7 @@ pub mod generators;
 mod ids;
 pub mod io;
 mod mesh;
+pub mod polar;
 mod surface_point;
 mod topology;
 

@@ -2,6 +2,7 @@
 
 mod common;
 mod generators;
+mod io;
+mod polar;
 mod topology;
 mod validation;
-mod io;

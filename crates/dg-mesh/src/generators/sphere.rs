@@ -87,10 +87,7 @@ fn unit_icosphere(level: u32) -> RawMesh {
 
 /// Unit icosphere with jitter: each vertex moves in its tangent plane by up to
 /// `amplitude × (icosphere edge length)` per tangent direction, then is projected back.
-fn jittered_unit_icosphere(
-    level: u32,
-    jitter: &Jitter,
-) -> Result<RawMesh, MeshError> {
+fn jittered_unit_icosphere(level: u32, jitter: &Jitter) -> Result<RawMesh, MeshError> {
     count_in(
         "level",
         level as usize,
