@@ -43,7 +43,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut field = None;
     for _ in 0..repeats.max(1) {
         let t = Instant::now();
-        let f = solver.solve(&[GeodesicSource::Vertex(source)], &GeodesicOptions::default())?;
+        let f = solver.solve(&[GeodesicSource::Vertex(dg_mesh::VertexId(source as u32))], &GeodesicOptions::default())?;
         best = best.min(t.elapsed().as_secs_f64());
         field = Some(f);
     }

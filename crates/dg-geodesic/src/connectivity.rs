@@ -15,6 +15,29 @@ use crate::error::GeodesicError;
 /// Marker for "no twin" (boundary half-edge).
 pub(crate) const NONE: u32 = u32::MAX;
 
+/// One half-edge: its length, the opposite corner in its frame, twin and vertices.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct HalfEdge<T> {
+    /// Length.
+    pub len: T,
+    /// Opposite corner x in the frame.
+    pub cx: T,
+    /// Opposite corner y in the frame (`>= 0`).
+    pub cy: T,
+    /// Distance from the start to the opposite corner in the frame, `|(cx, cy)|`.
+    pub n_prev: T,
+    /// Distance from the end to the opposite corner in the frame, `|(cx - L, cy)|`.
+    pub n_next: T,
+    /// Twin half-edge or [`NONE`].
+    pub twin: u32,
+    /// Start vertex.
+    pub start: u32,
+    /// End vertex.
+    pub end: u32,
+    /// Opposite vertex.
+    pub opp: u32,
+}
+
 /// Half-edge connectivity with intrinsic geometry.
 #[derive(Clone, Debug)]
 pub(crate) struct Connectivity<T> {
@@ -22,12 +45,8 @@ pub(crate) struct Connectivity<T> {
     pub n_vertices: usize,
     /// Corners of every face.
     pub faces: Vec<[u32; 3]>,
-    /// Twin of every half-edge, or [`NONE`].
-    pub twin: Vec<u32>,
-    /// Length of every half-edge.
-    pub len: Vec<T>,
-    /// Opposite corner of every half-edge in its frame: `(cx, cy)`, `cy >= 0`.
-    pub opp: Vec<[T; 2]>,
+    /// Every half-edge, packed for locality.
+    pub he: Vec<HalfEdge<T>>,
     /// CSR offsets of the incident corners of every vertex.
     pub vstart: Vec<u32>,
     /// Incident corners `3 f + i` (vertex is corner `i` of face `f`).
@@ -44,8 +63,26 @@ pub(crate) fn rel_tol<T: Real>() -> T {
 }
 
 impl<T: Real> Connectivity<T> {
-    /// Validates the arrays and builds the connectivity.
-    pub fn try_new(positions: &[Vector3<T>], faces: &[[u32; 3]]) -> Result<Self, GeodesicError> {
+    /// A mesh without vertices.
+    pub fn empty() -> Self {
+        Self {
+            n_vertices: 0,
+            faces: Vec::new(),
+            he: Vec::new(),
+            vstart: vec![0],
+            vcorner: Vec::new(),
+            pseudo: Vec::new(),
+            vscale: Vec::new(),
+        }
+    }
+
+    /// Validates the arrays and builds the connectivity. With `strict == false` a directed
+    /// edge used twice is not an error: its second use gets no twin (a cut).
+    pub fn build(
+        positions: &[Vector3<T>],
+        faces: &[[u32; 3]],
+        strict: bool,
+    ) -> Result<Self, GeodesicError> {
         let n_vertices = positions.len();
         for (vertex, p) in positions.iter().enumerate() {
             if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
@@ -76,15 +113,22 @@ impl<T: Real> Connectivity<T> {
             for i in 0..3 {
                 let (a, b) = (f[i], f[(i + 1) % 3]);
                 let h = (3 * face + i) as u32;
-                if directed.insert((a, b), h).is_some() {
-                    return Err(GeodesicError::NonManifoldEdge { a, b, face });
+                if directed.contains_key(&(a, b)) {
+                    if strict {
+                        return Err(GeodesicError::NonManifoldEdge { a, b, face });
+                    }
+                } else {
+                    directed.insert((a, b), h);
                 }
             }
         }
         for (face, f) in faces.iter().enumerate() {
             for i in 0..3 {
                 let (a, b) = (f[i], f[(i + 1) % 3]);
-                if let Some(&t) = directed.get(&(b, a)) {
+                let h = (3 * face + i) as u32;
+                if directed.get(&(a, b)) == Some(&h)
+                    && let Some(&t) = directed.get(&(b, a))
+                {
                     twin[3 * face + i] = t;
                 }
             }
@@ -167,12 +211,28 @@ impl<T: Real> Connectivity<T> {
                 *s = T::one();
             }
         }
+        let he = (0..nh)
+            .map(|h| {
+                let f = faces[h / 3];
+                let i = h % 3;
+                HalfEdge {
+                    len: len[h],
+                    cx: opp[h][0],
+                    cy: opp[h][1],
+                    n_prev: (opp[h][0] * opp[h][0] + opp[h][1] * opp[h][1]).sqrt(),
+                    n_next: ((opp[h][0] - len[h]) * (opp[h][0] - len[h]) + opp[h][1] * opp[h][1])
+                        .sqrt(),
+                    twin: twin[h],
+                    start: f[i],
+                    end: f[(i + 1) % 3],
+                    opp: f[(i + 2) % 3],
+                }
+            })
+            .collect();
         Ok(Self {
             n_vertices,
             faces: faces.to_vec(),
-            twin,
-            len,
-            opp,
+            he,
             vstart,
             vcorner,
             pseudo,
@@ -183,19 +243,19 @@ impl<T: Real> Connectivity<T> {
     /// Start vertex of half-edge `h`.
     #[inline(always)]
     pub fn start(&self, h: u32) -> u32 {
-        self.faces[(h / 3) as usize][(h % 3) as usize]
+        self.he[h as usize].start
     }
 
     /// End vertex of half-edge `h`.
     #[inline(always)]
     pub fn end(&self, h: u32) -> u32 {
-        self.faces[(h / 3) as usize][((h + 1) % 3) as usize]
+        self.he[h as usize].end
     }
 
     /// Vertex opposite half-edge `h` in its face.
     #[inline(always)]
     pub fn opposite(&self, h: u32) -> u32 {
-        self.faces[(h / 3) as usize][((h + 2) % 3) as usize]
+        self.he[h as usize].opp
     }
 
     /// Next half-edge in the face (end -> opposite).

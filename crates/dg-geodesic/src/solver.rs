@@ -27,6 +27,7 @@ use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
 use dg_core::{Real, Vector3, lit, to_f64};
+use dg_mesh::{SurfacePoint, TriMesh, VertexId};
 
 use crate::connectivity::{Connectivity, NONE, rel_tol};
 use crate::error::GeodesicError;
@@ -35,16 +36,11 @@ use crate::error::GeodesicError;
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum GeodesicSource<T> {
-    /// A mesh vertex (row index into the positions).
-    Vertex(usize),
-    /// A point inside (or on the boundary of) a face, given by barycentric weights of the
-    /// face's corners in order; the weights must be finite, `>= 0` up to `√ε` and sum to 1.
-    Point {
-        /// The face (row index into the faces).
-        face: usize,
-        /// Barycentric weights of the corners `faces[face][0..3]`.
-        bary: [T; 3],
-    },
+    /// A mesh vertex.
+    Vertex(VertexId),
+    /// A point of a face (inside, on an edge or at a corner), as a [`SurfacePoint`]: the
+    /// weights must be finite, `>= 0` up to `√ε` and sum to 1.
+    Point(SurfacePoint<T>),
 }
 
 /// Options of a distance computation.
@@ -161,6 +157,7 @@ pub(crate) struct FacePoint<T> {
 /// ```
 /// use dg_core::Vector3;
 /// use dg_geodesic::{GeodesicSolver, GeodesicSource};
+/// use dg_mesh::VertexId;
 /// // Unit square split along the diagonal (0, 2).
 /// let p = vec![
 ///     Vector3::new(0.0, 0.0, 0.0),
@@ -170,7 +167,7 @@ pub(crate) struct FacePoint<T> {
 /// ];
 /// let f = vec![[0, 1, 2], [0, 2, 3]];
 /// let solver = GeodesicSolver::try_from_arrays(&p, &f)?;
-/// let d = solver.distances(&[GeodesicSource::Vertex(1)])?;
+/// let d = solver.distances(&[GeodesicSource::Vertex(VertexId(1))])?;
 /// assert!((d[3] - 2f64.sqrt()).abs() < 1e-14);
 /// # Ok::<(), dg_geodesic::GeodesicError>(())
 /// ```
@@ -198,6 +195,15 @@ struct KeptWindows<T> {
 }
 
 impl<T: Real> GeodesicSolver<T> {
+    /// Builds the solver for a validated mesh (`O(F)`: half-edges, intrinsic frames, angle
+    /// sums).
+    pub fn new(mesh: &TriMesh<T>) -> Self {
+        Self {
+            conn: Connectivity::build(mesh.positions(), mesh.faces(), false)
+                .unwrap_or_else(|_| Connectivity::empty()),
+        }
+    }
+
     /// Builds the solver from raw arrays: positions and counter-clockwise triangles.
     ///
     /// Only edge lengths and connectivity are used afterwards.
@@ -210,7 +216,7 @@ impl<T: Real> GeodesicSolver<T> {
         faces: &[[u32; 3]],
     ) -> Result<Self, GeodesicError> {
         Ok(Self {
-            conn: Connectivity::try_new(positions, faces)?,
+            conn: Connectivity::build(positions, faces, true)?,
         })
     }
 
@@ -272,6 +278,7 @@ impl<T: Real> GeodesicSolver<T> {
         for s in sources {
             match *s {
                 GeodesicSource::Vertex(v) => {
+                    let v = v.index();
                     if v >= self.conn.n_vertices {
                         return Err(GeodesicError::SourceVertexOutOfRange {
                             vertex: v,
@@ -280,8 +287,9 @@ impl<T: Real> GeodesicSolver<T> {
                     }
                     run.vertex_sources.push(v as u32);
                 }
-                GeodesicSource::Point { face, bary } => {
-                    let b = validate_bary(&self.conn, face, bary)?;
+                GeodesicSource::Point(p) => {
+                    let face = p.face.index();
+                    let b = validate_bary(&self.conn, face, p.bary)?;
                     run.point_sources.push((face as u32, b));
                 }
             }
@@ -319,33 +327,46 @@ fn validate_bary<T: Real>(
     Ok(c.map(|b| b / s))
 }
 
-/// One-off exact geodesic distance from the sources to every vertex.
+/// One-off exact geodesic distance from the sources to every vertex (`+∞` where no source is
+/// reachable); the minimum over the sources for several.
 ///
 /// Builds a [`GeodesicSolver`] and runs one query; use the solver directly for many queries.
 ///
 /// # Errors
-/// Mesh errors of [`GeodesicSolver::try_from_arrays`] and source errors of
-/// [`GeodesicSolver::solve`].
+/// See [`GeodesicSolver::solve`].
 ///
 /// # Example
 /// ```
 /// use dg_core::Vector3;
-/// use dg_geodesic::{exact_geodesic_distance_from_arrays, GeodesicSource};
+/// use dg_geodesic::{exact_geodesic_distance, GeodesicSource};
+/// use dg_mesh::{TriMesh, VertexId};
 /// let p = vec![
 ///     Vector3::new(0.0, 0.0, 0.0),
 ///     Vector3::new(3.0, 0.0, 0.0),
 ///     Vector3::new(0.0, 4.0, 0.0),
 /// ];
-/// let d = exact_geodesic_distance_from_arrays(&p, &[[0, 1, 2]], &[GeodesicSource::Vertex(1)])?;
+/// let mesh = TriMesh::try_new(p, vec![[0, 1, 2]])?;
+/// let d = exact_geodesic_distance(&mesh, &[GeodesicSource::Vertex(VertexId(1))])?;
 /// assert_eq!(d, vec![3.0, 0.0, 5.0]);
-/// # Ok::<(), dg_geodesic::GeodesicError>(())
+/// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-pub fn exact_geodesic_distance_from_arrays<T: Real>(
-    positions: &[Vector3<T>],
-    faces: &[[u32; 3]],
+pub fn exact_geodesic_distance<T: Real>(
+    mesh: &TriMesh<T>,
     sources: &[GeodesicSource<T>],
 ) -> Result<Vec<T>, GeodesicError> {
-    GeodesicSolver::try_from_arrays(positions, faces)?.distances(sources)
+    GeodesicSolver::new(mesh).distances(sources)
+}
+
+/// [`exact_geodesic_distance`] with options (e.g. a distance cap).
+///
+/// # Errors
+/// See [`GeodesicSolver::solve`].
+pub fn exact_geodesic_distance_with<T: Real>(
+    mesh: &TriMesh<T>,
+    sources: &[GeodesicSource<T>],
+    options: &GeodesicOptions<T>,
+) -> Result<Vec<T>, GeodesicError> {
+    GeodesicSolver::new(mesh).distances_with(sources, options)
 }
 
 impl<T: Real> GeodesicField<T> {
@@ -372,15 +393,16 @@ impl<T: Real> GeodesicField<T> {
     /// [`GeodesicError::WindowsNotKept`] if the field was solved without
     /// [`GeodesicOptions::keep_windows`]; [`GeodesicError::FaceOutOfRange`] /
     /// [`GeodesicError::InvalidBarycentrics`] for a bad point.
-    pub fn distance_at(&self, face: usize, bary: [T; 3]) -> Result<T, GeodesicError> {
+    pub fn distance_at(&self, point: &SurfacePoint<T>) -> Result<T, GeodesicError> {
         let kept = self.windows.as_ref().ok_or(GeodesicError::WindowsNotKept)?;
         let conn = &kept.conn;
-        let b = validate_bary(conn, face, bary)?;
+        let face = point.face.index();
+        let b = validate_bary(conn, face, point.bary)?;
         let mut best = lit::<T>(f64::INFINITY);
         // Corners and point sources in the frame of half-edge 3 f.
         let h0 = 3 * face as u32;
-        let l0 = conn.len[h0 as usize];
-        let [cx, cy] = conn.opp[h0 as usize];
+        let l0 = conn.he[h0 as usize].len;
+        let (cx, cy) = (conn.he[h0 as usize].cx, conn.he[h0 as usize].cy);
         let q = [b[1] * l0 + b[2] * cx, b[2] * cy];
         let corners = [[T::zero(), T::zero()], [l0, T::zero()], [cx, cy]];
         for i in 0..3 {
@@ -396,8 +418,8 @@ impl<T: Real> GeodesicField<T> {
         }
         for i in 0..3u32 {
             let h = h0 + i;
-            let l = conn.len[h as usize];
-            let [cx, cy] = conn.opp[h as usize];
+            let l = conn.he[h as usize].len;
+            let (cx, cy) = (conn.he[h as usize].cx, conn.he[h as usize].cy);
             let (ws, we, wo) = (
                 b[i as usize],
                 b[((i + 1) % 3) as usize],
@@ -430,24 +452,50 @@ impl<T: Real> GeodesicField<T> {
     }
 }
 
-/// Removes from the ends of `a` the parts of the overlap where `b` is shorter:
-/// `D_b(x) < D_a(x) - margin` (a negative `margin` also removes near-ties). Interior pieces are
-/// kept (conservative). Returns false if nothing of `a` is left.
-fn trim_pair<T: Real>(a: &mut Window<T>, b: &Window<T>, tol: T, margin: T) -> bool {
-    let lo = a.b0.max(b.b0);
-    let hi = a.b1.min(b.b1);
+/// Lower bound of `D_w` on `[lo, hi]` (distance to the closest point).
+#[inline(always)]
+fn lower_on<T: Real>(w: &Window<T>, lo: T, hi: T) -> T {
+    w.dist_at(w.sx.max(lo).min(hi))
+}
+
+/// Pairwise check of two windows on the same half-edge: removes from the ends of each the
+/// parts of their overlap where the other is strictly shorter (`new` also loses exact
+/// near-ties, so duplicates die). Interior pieces are kept (conservative). `old` is only
+/// trimmed if `old_pending`. Returns `(new alive, old alive)`.
+fn trim_pair<T: Real>(
+    new: &mut Window<T>,
+    old: &mut Window<T>,
+    old_pending: bool,
+    tol: T,
+) -> (bool, bool) {
+    let lo = new.b0.max(old.b0);
+    let hi = new.b1.min(old.b1);
     if lo > hi {
-        return true;
+        return (true, true);
     }
-    // Break points: roots of D_a = D_b in (lo, hi).
+    let tie = tol * lit::<T>(1e-2);
+    // Cheap rejection: the cone maximum on an interval is at an end.
+    let new_hi = new.dist_at(lo).max(new.dist_at(hi));
+    let old_lo = lower_on(old, lo, hi);
+    let old_can_beat = old_lo < new_hi + tie;
+    let new_can_beat = old_pending && {
+        let old_hi = old.dist_at(lo).max(old.dist_at(hi));
+        lower_on(new, lo, hi) < old_hi - tol
+    };
+    if !old_can_beat && !new_can_beat {
+        return (true, true);
+    }
+    // Break points: roots of D_new = D_old in (lo, hi).
+    let (a, b) = (&*new, &*old);
     let mut pts = [lo, hi, hi, hi];
     let mut n = 1;
     let k = b.sigma - a.sigma;
-    let alpha = (b.sx - a.sx) * lit::<T>(2.0);
+    let two = lit::<T>(2.0);
+    let alpha = (b.sx - a.sx) * two;
     let beta = a.sx * a.sx + a.sy * a.sy - b.sx * b.sx - b.sy * b.sy - k * k;
     let k4 = k * k * lit::<T>(4.0);
     let qa = alpha * alpha - k4;
-    let qb = alpha * beta * lit::<T>(2.0) + k4 * b.sx * lit::<T>(2.0);
+    let qb = alpha * beta * two + k4 * b.sx * two;
     let qc = beta * beta - k4 * (b.sx * b.sx + b.sy * b.sy);
     let scale = qa.abs().max(qb.abs()).max(qc.abs());
     if scale > T::zero() {
@@ -455,13 +503,14 @@ fn trim_pair<T: Real>(a: &mut Window<T>, b: &Window<T>, tol: T, margin: T) -> bo
             let disc = qb * qb - qa * qc * lit::<T>(4.0);
             if disc >= T::zero() {
                 let sq = disc.sqrt();
-                // Numerically stable pair of roots.
                 let q = if qb >= T::zero() {
                     -(qb + sq) * lit::<T>(0.5)
                 } else {
                     (sq - qb) * lit::<T>(0.5)
                 };
-                for r in [q / qa, if q != T::zero() { qc / q } else { q / qa }] {
+                let r1 = q / qa;
+                let r2 = if q != T::zero() { qc / q } else { r1 };
+                for r in [r1, r2] {
                     if r.is_finite() && r > lo && r < hi {
                         pts[n] = r;
                         n += 1;
@@ -479,21 +528,42 @@ fn trim_pair<T: Real>(a: &mut Window<T>, b: &Window<T>, tol: T, margin: T) -> bo
     pts[n] = hi;
     n += 1;
     let p = &mut pts[..n];
-    p.sort_by(|x, y| x.partial_cmp(y).unwrap_or(Ordering::Equal));
-    let beaten = |x: T| b.dist_at(x) < a.dist_at(x) - margin;
-    let beaten_end = |x: T| b.dist_at(x) <= a.dist_at(x) + tol;
+    if n == 4 && p[1] > p[2] {
+        p.swap(1, 2);
+    }
     let half = lit::<T>(0.5);
-    // Sub-interval i = [p[i], p[i+1]] is beaten if beaten at its midpoint and not clearly
-    // winning at its ends.
     let m = n - 1;
-    let mut bad = [false; 3];
+    // Sub-interval i = [p[i], p[i+1]]: who is shorter (at its midpoint, and not clearly
+    // longer at its ends).
+    let mut new_bad = [false; 3];
+    let mut old_bad = [false; 3];
     for i in 0..m {
         let (x0, x1) = (p[i], p[i + 1]);
-        bad[i] = beaten((x0 + x1) * half) && beaten_end(x0) && beaten_end(x1);
+        let xm = (x0 + x1) * half;
+        let diff = |x: T| b.dist_at(x) - a.dist_at(x); // < 0: old shorter
+        let dm = diff(xm);
+        let d0 = diff(x0);
+        let d1 = diff(x1);
+        new_bad[i] = old_can_beat && dm < tie && d0 <= tol && d1 <= tol;
+        old_bad[i] = new_can_beat && dm > tol && d0 >= -tol && d1 >= -tol;
     }
-    let left_open = lo <= a.b0;
-    let right_open = hi >= a.b1;
-    if left_open && right_open && bad[..m].iter().all(|x| *x) {
+    let new_alive = cut_ends(new, lo, hi, p, &new_bad[..m]);
+    let old_alive = if old_pending {
+        cut_ends(old, lo, hi, p, &old_bad[..m])
+    } else {
+        true
+    };
+    (new_alive, old_alive)
+}
+
+/// Removes the beaten sub-intervals `bad` of the overlap `[lo, hi]` (break points `p`) that
+/// touch an end of `w`; false if all of `w` is beaten.
+#[inline]
+fn cut_ends<T: Real>(w: &mut Window<T>, lo: T, hi: T, p: &[T], bad: &[bool]) -> bool {
+    let m = bad.len();
+    let left_open = lo <= w.b0;
+    let right_open = hi >= w.b1;
+    if left_open && right_open && bad.iter().all(|x| *x) {
         return false;
     }
     if left_open {
@@ -502,7 +572,7 @@ fn trim_pair<T: Real>(a: &mut Window<T>, b: &Window<T>, tol: T, margin: T) -> bo
             i += 1;
         }
         if i > 0 {
-            a.b0 = p[i];
+            w.b0 = p[i];
         }
     }
     if right_open {
@@ -511,10 +581,10 @@ fn trim_pair<T: Real>(a: &mut Window<T>, b: &Window<T>, tol: T, margin: T) -> bo
             i -= 1;
         }
         if i < m {
-            a.b1 = p[i];
+            w.b1 = p[i];
         }
     }
-    a.b1 >= a.b0
+    w.b1 >= w.b0
 }
 
 #[inline(always)]
@@ -544,14 +614,14 @@ struct Run<'a, T> {
     points: Vec<FacePoint<T>>,
     vertex_sources: Vec<u32>,
     point_sources: Vec<(u32, [T; 3])>,
-    scratch: Vec<Window<T>>,
+    scratch: Vec<(Window<T>, T, T)>,
 }
 
 impl<'a, T: Real> Run<'a, T> {
     fn new(conn: &'a Connectivity<T>, options: &GeodesicOptions<T>) -> Self {
         let inf = lit::<T>(f64::INFINITY);
         let nv = conn.n_vertices;
-        let nh = conn.twin.len();
+        let nh = conn.he.len();
         Self {
             conn,
             tol: rel_tol::<T>(),
@@ -650,21 +720,21 @@ impl<'a, T: Real> Run<'a, T> {
             let h_back = 3 * f + (i + 2) % 3; // v_{i+2} -> v
             self.update_vertex(
                 face[((i + 1) % 3) as usize],
-                sigma + conn.len[h_in as usize],
+                sigma + conn.he[h_in as usize].len,
             );
             self.update_vertex(
                 face[((i + 2) % 3) as usize],
-                sigma + conn.len[h_back as usize],
+                sigma + conn.he[h_back as usize].len,
             );
-            let t = conn.twin[h_opp as usize];
+            let t = conn.he[h_opp as usize].twin;
             if t == NONE {
                 continue;
             }
-            let l = conn.len[h_opp as usize];
-            let [cx, cy] = conn.opp[h_opp as usize];
+            let l = conn.he[h_opp as usize].len;
+            let (cx, cy) = (conn.he[h_opp as usize].cx, conn.he[h_opp as usize].cy);
             let w = Window {
                 b0: T::zero(),
-                b1: conn.len[t as usize],
+                b1: conn.he[t as usize].len,
                 sx: l - cx,
                 sy: -cy,
                 sigma,
@@ -702,8 +772,8 @@ impl<'a, T: Real> Run<'a, T> {
         let conn = self.conn;
         let h0 = 3 * face;
         {
-            let l0 = conn.len[h0 as usize];
-            let [cx, cy] = conn.opp[h0 as usize];
+            let l0 = conn.he[h0 as usize].len;
+            let (cx, cy) = (conn.he[h0 as usize].cx, conn.he[h0 as usize].cy);
             let p = [bary[1] * l0 + bary[2] * cx, bary[2] * cy];
             self.points.push(FacePoint { face, p });
             let corners = [[T::zero(), T::zero()], [l0, T::zero()], [cx, cy]];
@@ -714,20 +784,20 @@ impl<'a, T: Real> Run<'a, T> {
         }
         for i in 0..3u32 {
             let h = h0 + i;
-            let l = conn.len[h as usize];
-            let [cx, cy] = conn.opp[h as usize];
+            let l = conn.he[h as usize].len;
+            let (cx, cy) = (conn.he[h as usize].cx, conn.he[h as usize].cy);
             let we = bary[((i + 1) % 3) as usize];
             let wo = bary[((i + 2) % 3) as usize];
             let px = we * l + wo * cx;
             let py = wo * cy;
-            let t = conn.twin[h as usize];
+            let t = conn.he[h as usize].twin;
             if t == NONE {
                 continue;
             }
             if py > self.tol * l {
                 let w = Window {
                     b0: T::zero(),
-                    b1: conn.len[t as usize],
+                    b1: conn.he[t as usize].len,
                     sx: l - px,
                     sy: -py,
                     sigma: T::zero(),
@@ -739,7 +809,7 @@ impl<'a, T: Real> Run<'a, T> {
                 // On the edge: also a source in the neighbouring face.
                 let g = t / 3;
                 let j = t % 3;
-                let lt = conn.len[t as usize];
+                let lt = conn.he[t as usize].len;
                 let x = (lt - px).max(T::zero()).min(lt);
                 let mut b = [T::zero(); 3];
                 if lt > T::zero() {
@@ -758,7 +828,7 @@ impl<'a, T: Real> Run<'a, T> {
     fn trim(&self, w: &mut Window<T>) -> bool {
         let conn = self.conn;
         let h = w.he;
-        let l = conn.len[h as usize];
+        let l = conn.he[h as usize].len;
         let tol = self.tol * l;
         let dp = self.dist[conn.start(h) as usize];
         let dq = self.dist[conn.end(h) as usize];
@@ -802,7 +872,7 @@ impl<'a, T: Real> Run<'a, T> {
     fn add_window(&mut self, mut w: Window<T>) {
         let conn = self.conn;
         let h = w.he;
-        let l = conn.len[h as usize];
+        let l = conn.he[h as usize].len;
         let tol = self.tol * l;
         self.stats.windows_created += 1;
         if w.b0 <= tol {
@@ -813,7 +883,12 @@ impl<'a, T: Real> Run<'a, T> {
             let d = w.dist_at(l);
             self.update_vertex(conn.end(h), d);
         }
-        if !self.trim(&mut w) || w.min_dist() > self.max_distance {
+        if !self.trim(&mut w) {
+            self.stats.windows_pruned += 1;
+            return;
+        }
+        let dmin = w.min_dist();
+        if dmin > self.max_distance {
             self.stats.windows_pruned += 1;
             return;
         }
@@ -823,25 +898,27 @@ impl<'a, T: Real> Run<'a, T> {
         let list = &mut self.edge_win[hu];
         let min_width = tol * lit::<T>(1e-3);
         for (k, o) in list.iter_mut().enumerate() {
-            if !(o.b1 >= o.b0) || o.b1 < w.b0 || o.b0 > w.b1 {
+            if o.b1 < w.b0 || o.b0 > w.b1 {
                 continue;
             }
-            // The new window loses ties (near-duplicates), the old one only strict defeats.
-            if !trim_pair(&mut w, o, tol, -tol * lit::<T>(1e-2)) || w.b1 - w.b0 <= min_width {
-                self.stats.windows_pruned += 1;
-                return;
-            }
-            if k >= done && (!trim_pair(o, &w, tol, tol) || o.b1 - o.b0 <= min_width) {
+            let pending = k >= done;
+            let (new_alive, old_alive) = trim_pair(&mut w, o, pending, tol);
+            if pending && (!old_alive || o.b1 - o.b0 <= min_width) {
                 o.b1 = -self.inf;
                 o.b0 = self.inf;
                 self.alive -= 1;
                 self.stats.windows_pruned += 1;
             }
+            if !new_alive || w.b1 - w.b0 <= min_width {
+                self.stats.windows_pruned += 1;
+                return;
+            }
         }
+        let list = &mut self.edge_win[hu];
         w.id = self.next_id;
         self.next_id = self.next_id.wrapping_add(1);
         let c = conn.opposite(h);
-        let key = to_f64(w.min_dist());
+        let key = to_f64(dmin);
         list.push(w);
         self.alive += 1;
         self.stats.peak_windows = self.stats.peak_windows.max(self.alive);
@@ -860,12 +937,12 @@ impl<'a, T: Real> Run<'a, T> {
         self.pkey[c as usize] = f64::INFINITY;
         self.stats.vertex_pops += 1;
         let mut scratch = std::mem::take(&mut self.scratch);
+        scratch.clear();
         // Pass 1: retrim, distance to c, best ray per half-edge.
         for &corner in conn.corners(c as usize) {
             let h = (3 * (corner / 3) + (corner + 1) % 3) as usize;
-            let l = conn.len[h];
-            let [cx, cy] = conn.opp[h];
-            let tol = self.tol * l;
+            let e = conn.he[h];
+            let tol = self.tol * e.len;
             for k in self.done[h] as usize..self.edge_win[h].len() {
                 let mut w = self.edge_win[h][k];
                 if !(w.b1 >= w.b0) {
@@ -880,14 +957,15 @@ impl<'a, T: Real> Run<'a, T> {
                     continue;
                 }
                 self.edge_win[h][k] = w;
-                let den = cy - w.sy;
+                let den = e.cy - w.sy;
                 let xc = if den > T::zero() {
-                    w.sx + (cx - w.sx) * (-w.sy) / den
+                    w.sx + (e.cx - w.sx) * (-w.sy) / den
                 } else {
-                    cx
+                    e.cx
                 };
+                let dc = w.sigma + dist2([e.cx, e.cy], [w.sx, w.sy]);
+                scratch.push((w, xc, dc));
                 if xc >= w.b0 - tol && xc <= w.b1 + tol {
-                    let dc = w.sigma + dist2([cx, cy], [w.sx, w.sy]);
                     self.update_vertex(c, dc);
                     let b = &mut self.barrier[h];
                     if dc < b.dist {
@@ -901,37 +979,23 @@ impl<'a, T: Real> Run<'a, T> {
             }
         }
         // Pass 2: propagate.
+        for &(w, xc, dc) in scratch.iter() {
+            self.alive -= 1;
+            let b = self.barrier[w.he as usize];
+            let clip = if b.owner != w.id && dc >= b.dist {
+                Some(b.z)
+            } else {
+                None
+            };
+            self.propagate(&w, c, xc, clip);
+        }
         for &corner in conn.corners(c as usize) {
             let h = (3 * (corner / 3) + (corner + 1) % 3) as usize;
-            let start = self.done[h] as usize;
-            let end = self.edge_win[h].len();
-            if start == end {
-                continue;
+            let list = &mut self.edge_win[h];
+            if self.done[h] as usize != list.len() {
+                list.retain(|w| w.b1 >= w.b0);
+                self.done[h] = list.len() as u32;
             }
-            let [cx, cy] = conn.opp[h];
-            let b = self.barrier[h];
-            scratch.clear();
-            scratch.extend_from_slice(&self.edge_win[h][start..end]);
-            for w in scratch.iter() {
-                if !(w.b1 >= w.b0) {
-                    continue;
-                }
-                self.alive -= 1;
-                let den = cy - w.sy;
-                let xc = if den > T::zero() {
-                    w.sx + (cx - w.sx) * (-w.sy) / den
-                } else {
-                    cx
-                };
-                let dc = w.sigma + dist2([cx, cy], [w.sx, w.sy]);
-                let clip = if b.owner != w.id && dc >= b.dist {
-                    Some(b.z)
-                } else {
-                    None
-                };
-                self.propagate(w, c, xc, clip);
-            }
-            self.done[h] = end as u32;
         }
         self.scratch = scratch;
     }
@@ -941,8 +1005,8 @@ impl<'a, T: Real> Run<'a, T> {
         let conn = self.conn;
         self.stats.windows_propagated += 1;
         let h = w.he;
-        let l = conn.len[h as usize];
-        let [cx, cy] = conn.opp[h as usize];
+        let l = conn.he[h as usize].len;
+        let (cx, cy) = (conn.he[h as usize].cx, conn.he[h as usize].cy);
         let (sx, sy) = (w.sx, w.sy);
         let a = conn.start(h);
         let b = conn.end(h);
@@ -954,8 +1018,8 @@ impl<'a, T: Real> Run<'a, T> {
         }
         if lo <= hi {
             let prev = Connectivity::<T>::prev(h);
-            let lac = conn.len[prev as usize];
-            let norm = (cx * cx + cy * cy).sqrt();
+            let lac = conn.he[prev as usize].len;
+            let norm = conn.he[h as usize].n_prev;
             if norm > T::zero() {
                 let exit = |u: T| -> T {
                     if u >= xc {
@@ -979,7 +1043,7 @@ impl<'a, T: Real> Run<'a, T> {
                     sx: sx * dx + sy * dy,
                     sy: (dx * sy - dy * sx).min(T::zero()),
                     sigma: w.sigma,
-                    he: conn.twin[prev as usize],
+                    he: conn.he[prev as usize].twin,
                     id: 0,
                 };
                 self.child(child, a, c, lac);
@@ -993,9 +1057,9 @@ impl<'a, T: Real> Run<'a, T> {
         }
         if lo <= hi {
             let next = Connectivity::<T>::next(h);
-            let lbc = conn.len[next as usize];
+            let lbc = conn.he[next as usize].len;
             let ex = l - cx;
-            let norm = (ex * ex + cy * cy).sqrt();
+            let norm = conn.he[h as usize].n_next;
             if norm > T::zero() {
                 let exit = |u: T| -> T {
                     if u <= xc {
@@ -1020,7 +1084,7 @@ impl<'a, T: Real> Run<'a, T> {
                     sx: px * dx + py * dy,
                     sy: (dx * py - dy * px).min(T::zero()),
                     sigma: w.sigma,
-                    he: conn.twin[next as usize],
+                    he: conn.he[next as usize].twin,
                     id: 0,
                 };
                 self.child(child, c, b, lbc);
@@ -1072,7 +1136,7 @@ impl<'a, T: Real> Run<'a, T> {
         }
         self.stats.windows_stored = stored;
         let windows = if self.keep {
-            let nh = self.conn.twin.len();
+            let nh = self.conn.he.len();
             let mut start = Vec::with_capacity(nh + 1);
             let mut sorted = Vec::with_capacity(stored);
             start.push(0u32);
