@@ -224,6 +224,27 @@ crate::real_tests!(
 );
 
 #[test]
+fn text_formats_read_the_same_with_crlf_line_ends() {
+    let mesh = sphere::<f64>();
+    let ascii = WriteOptions::new().encoding(Encoding::Ascii);
+    let files = [
+        (Format::Obj, write_to_vec(&mesh, Format::Obj, &ascii)),
+        (Format::Ply, write_to_vec(&mesh, Format::Ply, &ascii)),
+        (Format::Off, off_text(&mesh).into_bytes()),
+        (Format::Stl, stl_ascii(&mesh).into_bytes()),
+    ];
+    for (format, bytes) in files {
+        let crlf = String::from_utf8(bytes.clone())
+            .unwrap()
+            .replace('\n', "\r\n");
+        let lf = parse_mesh_bytes::<f64>(&bytes, format, "lf").unwrap();
+        let back = parse_mesh_bytes::<f64>(crlf.as_bytes(), format, "crlf").unwrap();
+        assert_eq!(back.positions, lf.positions, "{format:?}");
+        assert_eq!(back.faces, lf.faces, "{format:?}");
+    }
+}
+
+#[test]
 fn obj_colours_are_written_as_unit_rgb() {
     let mesh = icosphere::<f64>(0, 1.0).unwrap();
     let colours: Vec<[u8; 3]> = (0..mesh.n_vertices())

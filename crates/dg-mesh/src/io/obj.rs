@@ -12,12 +12,13 @@ use dg_core::{Real, to_f64};
 
 use super::common::{check_index, make_vertex, malformed, push_polygon};
 use super::error::{IoError, Location};
-use super::text::{Lines, parse_f64, parse_i64, strip_comment, tokens};
+use super::text::{Lines, parse_f64, parse_i64, strip_bom, strip_comment, tokens};
 use super::write::WriteOptions;
 use super::{Encoding, Format, LoadReport, RawMesh};
 
 /// Parses an OBJ file held in memory.
 pub(crate) fn parse<T: Real>(bytes: &[u8], file: &str) -> Result<RawMesh<T>, IoError> {
+    let bytes = strip_bom(bytes);
     let mut mesh = RawMesh::new(LoadReport::new(Format::Obj, Encoding::Ascii));
     let mut polygon: Vec<u32> = Vec::new();
     // The largest positive index used so far and the line of the first face that used it:
@@ -235,6 +236,13 @@ mod tests {
         assert_eq!(m.faces, vec![[0, 1, 2], [1, 3, 2], [1, 2, 3]]);
         assert_eq!(m.report.ignored_lines, 3);
         assert_eq!(m.report.polygons_triangulated, 0);
+    }
+
+    #[test]
+    fn a_byte_order_mark_is_not_part_of_the_first_statement() {
+        let m = parse64("\u{feff}v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+        assert_eq!(m.positions.len(), 3);
+        assert_eq!(m.report.ignored_lines, 0);
     }
 
     #[test]

@@ -13,11 +13,14 @@ use super::common::{
     too_many_vertices, trailing, truncated,
 };
 use super::error::{IoError, Location};
-use super::text::{Lines, is_blank, parse_count, parse_f64, parse_i64, strip_comment, tokens};
+use super::text::{
+    Lines, is_blank, parse_count, parse_f64, parse_i64, strip_bom, strip_comment, tokens,
+};
 use super::{Encoding, Format, LoadReport, RawMesh};
 
 /// Parses an OFF file held in memory.
 pub(crate) fn parse<T: Real>(bytes: &[u8], file: &str) -> Result<RawMesh<T>, IoError> {
+    let bytes = strip_bom(bytes);
     let mut lines = Lines::new(bytes, 1)
         .map(|(n, l)| (n, strip_comment(l)))
         .filter(|(_, l)| !is_blank(l));

@@ -15,7 +15,7 @@ use dg_core::{Real, Vector3};
 
 use super::common::{make_vertex, malformed, push_polygon, trailing, truncated};
 use super::error::{IoError, Location};
-use super::text::{TokenStream, parse_f64};
+use super::text::{TokenStream, parse_f64, strip_bom};
 use super::{Encoding, Format, LoadReport, RawMesh};
 
 /// Size of the binary header plus the triangle count.
@@ -38,7 +38,7 @@ pub(crate) fn parse<T: Real>(bytes: &[u8], file: &str) -> Result<RawMesh<T>, IoE
         if expected_bytes == bytes.len() as u64 {
             return parse_binary(bytes, declared as usize, file);
         }
-        let looks_binary = !bytes.trim_ascii_start().starts_with(b"solid")
+        let looks_binary = !strip_bom(bytes).trim_ascii_start().starts_with(b"solid")
             || bytes[BINARY_HEADER..].iter().any(|&b| b == 0 || b >= 0x80);
         if looks_binary {
             return Err(IoError::SizeMismatch {
@@ -145,6 +145,7 @@ fn parse_binary<T: Real>(bytes: &[u8], n: usize, file: &str) -> Result<RawMesh<T
 
 /// Reads the `solid … endsolid` blocks of an ASCII STL.
 fn parse_ascii<T: Real>(bytes: &[u8], file: &str) -> Result<RawMesh<T>, IoError> {
+    let bytes = strip_bom(bytes);
     let mut ts = TokenStream::new(bytes, 1);
     // `facet normal n n n outer loop vertex x y z …` takes well over 50 bytes per triangle.
     let mut welder = Welder::with_capacity(bytes.len() / 64);

@@ -55,6 +55,11 @@ pub(crate) fn is_blank(line: &[u8]) -> bool {
     line.iter().all(|b| b.is_ascii_whitespace())
 }
 
+/// The bytes without a leading UTF-8 byte-order mark (some editors write one into text files).
+pub(crate) fn strip_bom(bytes: &[u8]) -> &[u8] {
+    bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes)
+}
+
 /// Parses a decimal floating-point number (Rust's correctly rounded parser: `1.5`, `-2e-3`,
 /// `.5`, `inf`, `NaN`). Returns `None` for anything else.
 pub(crate) fn parse_f64(token: &[u8]) -> Option<f64> {

@@ -71,7 +71,9 @@ pub struct WriteOptions<'a> {
     pub encoding: Encoding,
     /// The type of the written positions.
     pub precision: Precision,
-    /// Per-vertex scalar properties, written after the colours in this order.
+    /// Per-vertex scalar properties, written after the colours in this order. trimesh keeps
+    /// them all (in `metadata["_ply_raw"]`); MeshLab shows a property named `quality` as its
+    /// vertex quality and does not import other names.
     pub scalars: Vec<VertexScalar<'a>>,
     /// Per-vertex colours, written as PLY `uchar red green blue` or OBJ `v x y z r g b` with
     /// components `c / 255`.

@@ -640,4 +640,130 @@ mod tests {
             IoError::Truncated { .. }
         ));
     }
+
+    /// The binary equivalent of an ASCII file: values typed by `(type, text)` pairs.
+    fn encode(big: bool, header: &str, values: &[(&str, &str)]) -> Vec<u8> {
+        let mut out = header.as_bytes().to_vec();
+        for &(ty, v) in values {
+            let mut b = match ty {
+                "char" => v.parse::<i8>().unwrap().to_le_bytes().to_vec(),
+                "uchar" => v.parse::<u8>().unwrap().to_le_bytes().to_vec(),
+                "short" => v.parse::<i16>().unwrap().to_le_bytes().to_vec(),
+                "ushort" => v.parse::<u16>().unwrap().to_le_bytes().to_vec(),
+                "int" => v.parse::<i32>().unwrap().to_le_bytes().to_vec(),
+                "uint" => v.parse::<u32>().unwrap().to_le_bytes().to_vec(),
+                "float" => v.parse::<f32>().unwrap().to_le_bytes().to_vec(),
+                "double" => v.parse::<f64>().unwrap().to_le_bytes().to_vec(),
+                _ => unreachable!("test type"),
+            };
+            if big {
+                b.reverse();
+            }
+            out.extend_from_slice(&b);
+        }
+        out
+    }
+
+    #[test]
+    fn binary_skips_extra_properties_lists_and_elements_of_every_type() {
+        let header = |format: &str| {
+            format!(
+                "ply\nformat {format} 1.0\nelement material 2\nproperty list ushort double coeffs\n\
+                 property char id\nelement vertex 3\nproperty short flags\nproperty double z\n\
+                 property list uint float texcoord\nproperty float y\nproperty ushort x\n\
+                 element face 1\nproperty list char short corner_ids\nproperty list uchar uint vertex_index\n\
+                 property uint group\nelement edge 1\nproperty int a\nproperty int b\nend_header\n"
+            )
+        };
+        let values = [
+            // material 0: 2 coefficients, id; material 1: no coefficients, id.
+            ("ushort", "2"),
+            ("double", "0.5"),
+            ("double", "-1.5"),
+            ("char", "-7"),
+            ("ushort", "0"),
+            ("char", "3"),
+            // vertices: flags z texcoord(list) y x
+            ("short", "-1"),
+            ("double", "0.1"),
+            ("uint", "2"),
+            ("float", "0.25"),
+            ("float", "0.75"),
+            ("float", "0.3"),
+            ("ushort", "0"),
+            ("short", "2"),
+            ("double", "0.2"),
+            ("uint", "0"),
+            ("float", "1.5"),
+            ("ushort", "1"),
+            ("short", "3"),
+            ("double", "0.3"),
+            ("uint", "1"),
+            ("float", "9"),
+            ("float", "2.5"),
+            ("ushort", "65535"),
+            // face: corner_ids (3 shorts), vertex_index (4 uints: a quad), group
+            ("char", "3"),
+            ("short", "1"),
+            ("short", "2"),
+            ("short", "3"),
+            ("uchar", "4"),
+            ("uint", "0"),
+            ("uint", "1"),
+            ("uint", "2"),
+            ("uint", "1"),
+            ("uint", "42"),
+            // edge
+            ("int", "0"),
+            ("int", "1"),
+        ];
+        for (big, format) in [(false, "binary_little_endian"), (true, "binary_big_endian")] {
+            let bytes = encode(big, &header(format), &values);
+            let m = parse::<f64>(&bytes, "t.ply").unwrap();
+            assert_eq!(m.positions.len(), 3);
+            assert_eq!(m.positions[0].x, 0.0);
+            assert_eq!(m.positions[0].y, f64::from(0.3f32));
+            assert_eq!(m.positions[2].x, 65535.0);
+            assert_eq!(m.positions[1].z, 0.2);
+            assert_eq!(m.faces, vec![[0, 1, 2], [0, 2, 1]]);
+            assert_eq!(m.report.polygons_triangulated, 1);
+            assert_eq!(
+                m.report.ignored_elements,
+                vec!["material".to_owned(), "edge".to_owned()]
+            );
+            assert_eq!(
+                m.report.ignored_properties,
+                vec![
+                    "vertex.texcoord".to_owned(),
+                    "face.corner_ids".to_owned(),
+                    "face.group".to_owned()
+                ]
+            );
+            assert_eq!(m.vertex_properties.len(), 1);
+            assert_eq!(m.vertex_properties[0].values, vec![-1.0, 2.0, 3.0]);
+            // The same file cut one byte short fails inside the last element.
+            let cut = parse::<f64>(&bytes[..bytes.len() - 1], "t.ply").unwrap_err();
+            assert!(
+                matches!(
+                    &cut,
+                    IoError::Truncated {
+                        at: Location::Element { index: 0, .. },
+                        ..
+                    }
+                ),
+                "{cut}"
+            );
+        }
+    }
+
+    #[test]
+    fn ascii_float_properties_are_rounded_once_to_f32() {
+        // 0.1 as f32 written with f32's shortest digits: an f64 parse would give a different value.
+        let text = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty double y\nproperty float z\n\
+                    element face 1\nproperty list uchar int vertex_indices\nend_header\n\
+                    0.1 0.1 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+        let m = parse::<f64>(text.as_bytes(), "t.ply").unwrap();
+        assert_eq!(m.positions[0].x, f64::from(0.1f32));
+        assert_eq!(m.positions[0].y, 0.1);
+    }
 }
