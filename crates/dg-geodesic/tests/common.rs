@@ -1,1 +1,143 @@
+//! Shared helpers: data location, a minimal OBJ / CSV reader, tolerances, small geometry.
 
+#![allow(dead_code)]
+
+use std::path::PathBuf;
+
+use dg_core::{Real, Vector3, epsilon, lit, to_f64};
+use dg_mesh::TriMesh;
+
+/// The shared data folder, if present.
+pub fn data_dir() -> Option<PathBuf> {
+    let p = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data"));
+    p.join("geodesic").is_dir().then_some(p)
+}
+
+/// Reads the `v` / `f` lines of an OBJ file (1-based triangles).
+pub fn read_obj(path: &std::path::Path) -> (Vec<Vector3<f64>>, Vec<[u32; 3]>) {
+    let text = std::fs::read_to_string(path).expect("readable OBJ");
+    let mut v = Vec::new();
+    let mut f = Vec::new();
+    for line in text.lines() {
+        let mut it = line.split_whitespace();
+        match it.next() {
+            Some("v") => {
+                let c: Vec<f64> = it.take(3).map(|s| s.parse().expect("float")).collect();
+                v.push(Vector3::new(c[0], c[1], c[2]));
+            }
+            Some("f") => {
+                let c: Vec<u32> = it
+                    .take(3)
+                    .map(|s| s.split('/').next().unwrap().parse::<u32>().expect("index") - 1)
+                    .collect();
+                f.push([c[0], c[1], c[2]]);
+            }
+            _ => {}
+        }
+    }
+    (v, f)
+}
+
+/// Reads a CSV with one header line into (header, rows of f64).
+pub fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).expect("readable CSV");
+    let mut lines = text.lines();
+    let header = lines
+        .next()
+        .expect("header")
+        .split(',')
+        .map(str::to_string)
+        .collect();
+    let rows = lines
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| l.split(',').map(|s| s.parse().expect("number")).collect())
+        .collect();
+    (header, rows)
+}
+
+/// Converts a mesh to another scalar type.
+pub fn mesh_as<T: Real>(positions: &[Vector3<f64>], faces: &[[u32; 3]]) -> TriMesh<T> {
+    let p = positions
+        .iter()
+        .map(|q| Vector3::new(lit::<T>(q.x), lit(q.y), lit(q.z)))
+        .collect();
+    TriMesh::try_new(p, faces.to_vec()).expect("valid mesh")
+}
+
+/// Bounding-box diagonal.
+pub fn diagonal<T: Real>(mesh: &TriMesh<T>) -> f64 {
+    let (lo, hi) = mesh.bounding_box();
+    to_f64((hi - lo).norm())
+}
+
+/// Tolerances, all relative to a length scale of the mesh (usually its diagonal).
+pub mod tol {
+    use super::*;
+
+    /// Round-off level for an exact computation: `c ε` with `c = 2^10` (window chains of a
+    /// few hundred steps, each a handful of operations).
+    pub fn exact<T: Real>(scale: f64) -> f64 {
+        to_f64(epsilon::<T>()) * 1024.0 * scale
+    }
+
+    /// Agreement with an independent exact implementation (the shared MMP reference):
+    /// `1e-9 × scale` (the target; the peers differ among themselves up to 8e-9).
+    pub fn reference(scale: f64) -> f64 {
+        1e-9 * scale
+    }
+}
+
+/// Largest absolute difference of two slices (∞ if either has a NaN or one is infinite
+/// where the other is not).
+pub fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| {
+            if x == y {
+                0.0
+            } else {
+                let d = (x - y).abs();
+                if d.is_nan() { f64::INFINITY } else { d }
+            }
+        })
+        .fold(0.0, f64::max)
+}
+
+/// Dijkstra along edges (an upper bound of the geodesic distance).
+pub fn dijkstra<T: Real>(mesh: &TriMesh<T>, source: usize) -> Vec<f64> {
+    use std::cmp::Reverse;
+    use std::collections::BinaryHeap;
+    let n = mesh.n_vertices();
+    let mut adj = vec![Vec::new(); n];
+    for f in mesh.faces() {
+        for i in 0..3 {
+            let (a, b) = (f[i] as usize, f[(i + 1) % 3] as usize);
+            let l = to_f64((mesh.positions()[a] - mesh.positions()[b]).norm());
+            adj[a].push((b, l));
+            adj[b].push((a, l));
+        }
+    }
+    let mut d = vec![f64::INFINITY; n];
+    let mut heap = BinaryHeap::new();
+    d[source] = 0.0;
+    heap.push(Reverse((0u64, source)));
+    while let Some(Reverse((k, v))) = heap.pop() {
+        if f64::from_bits(k) > d[v] {
+            continue;
+        }
+        for &(w, l) in &adj[v] {
+            let nd = d[v] + l;
+            if nd < d[w] {
+                d[w] = nd;
+                heap.push(Reverse((nd.to_bits(), w)));
+            }
+        }
+    }
+    d
+}
+
+/// Converts distances to f64.
+pub fn as_f64<T: Real>(d: &[T]) -> Vec<f64> {
+    d.iter().map(|x| to_f64(*x)).collect()
+}

@@ -1,1 +1,4 @@
+//! Integration tests of dg-geodesic (one test binary).
+
 mod common;
+mod reference;
