@@ -1,0 +1,2 @@
+//! Criterion benches of the vertex fit.
+fn main() {}

@@ -1,0 +1,199 @@
+//! The global fitting matrix `M` (`5n × n`, CSR) and the sparse vertex operators built on the
+//! same stencils.
+
+use dg_core::Real;
+use dg_mesh::VertexId;
+use rayon::prelude::*;
+use sprs::CsMat;
+
+use crate::MeshFit;
+
+/// Vertices per parallel task during assembly.
+const BLOCK: usize = 1024;
+
+/// A sparse vertex operator with the vertices where it is undefined.
+///
+/// Rows of an undefined vertex (failed fit, or a degenerate quadric for operators that need the
+/// metric) are zero; those vertices are listed so the caller can see it.
+#[derive(Debug, Clone)]
+pub struct SparseOperator<T: Real> {
+    /// The matrix (CSR).
+    pub matrix: CsMat<T>,
+    /// Vertices whose rows are zero because the operator is undefined there, increasing.
+    pub undefined: Vec<VertexId>,
+}
+
+/// Assembles `R` rows per vertex: row `r` of vertex `i` is `Σ_k W_i[r][k] · (row 5i+k of M)`,
+/// with `W_i = weights(i)` (`None` = undefined vertex, zero rows). Entries per row are the
+/// stencil of `i` and `i` itself, sorted by column; the entry at `i` is minus the sum of the
+/// others (computed in stencil order). Parallel by blocks, each entry computed by the same
+/// sequential code, so the result does not depend on the thread count.
+pub(crate) fn assemble_rows<T: Real, const R: usize>(
+    fit: &MeshFit<T>,
+    weights: &(dyn Fn(usize) -> Option<[[T; 5]; R]> + Sync),
+) -> SparseOperator<T> {
+    let n = fit.n_vertices();
+    let offsets = fit.offsets();
+    // Per-vertex weights (None for undefined rows) and entries per row.
+    let w: Vec<Option<[[T; 5]; R]>> = (0..n)
+        .into_par_iter()
+        .with_min_len(BLOCK)
+        .map(|i| {
+            if offsets[i + 1] == offsets[i] {
+                None
+            } else {
+                weights(i)
+            }
+        })
+        .collect();
+    let per_row: Vec<usize> = (0..n)
+        .map(|i| {
+            if w[i].is_some() {
+                offsets[i + 1] - offsets[i] + 1
+            } else {
+                0
+            }
+        })
+        .collect();
+    let mut indptr = Vec::with_capacity(R * n + 1);
+    indptr.push(0usize);
+    let mut at = 0usize;
+    for &len in &per_row {
+        for _ in 0..R {
+            at += len;
+            indptr.push(at);
+        }
+    }
+    let nnz = at;
+    let mut indices = vec![0usize; nnz];
+    let mut data = vec![T::zero(); nnz];
+    // Split the output arrays into per-block slices.
+    let n_blocks = n.div_ceil(BLOCK);
+    let mut jobs = Vec::with_capacity(n_blocks);
+    {
+        let (mut rest_i, mut rest_d) = (&mut indices[..], &mut data[..]);
+        for b in 0..n_blocks {
+            let range = b * BLOCK..((b + 1) * BLOCK).min(n);
+            let len: usize = per_row[range.clone()].iter().sum::<usize>() * R;
+            let (bi, ri) = rest_i.split_at_mut(len);
+            let (bd, rd) = rest_d.split_at_mut(len);
+            rest_i = ri;
+            rest_d = rd;
+            jobs.push((range, bi, bd));
+        }
+    }
+    jobs.into_par_iter().for_each(|(range, out_i, out_d)| {
+        let mut order: Vec<(usize, usize)> = Vec::new();
+        let mut pos = 0usize;
+        for i in range {
+            let Some(wi) = w[i] else { continue };
+            let stencil = fit.stencil(VertexId(i as u32));
+            let cols = fit.coefficients(VertexId(i as u32));
+            // Sorted column order: (column, stencil slot); usize::MAX marks the vertex itself.
+            order.clear();
+            order.extend(stencil.iter().enumerate().map(|(m, v)| (v.index(), m)));
+            order.push((i, usize::MAX));
+            order.sort_unstable();
+            let len = order.len();
+            for r in 0..R {
+                let value = |m: usize| {
+                    let c = &cols[m];
+                    let mut acc = T::zero();
+                    for k in 0..5 {
+                        acc += wi[r][k] * c[k];
+                    }
+                    acc
+                };
+                let mut diag = T::zero();
+                for m in 0..stencil.len() {
+                    diag += value(m);
+                }
+                for (slot, &(col, m)) in order.iter().enumerate() {
+                    out_i[pos + slot] = col;
+                    out_d[pos + slot] = if m == usize::MAX { -diag } else { value(m) };
+                }
+                pos += len;
+            }
+        }
+    });
+    let undefined = (0..n)
+        .filter(|&i| w[i].is_none())
+        .map(|i| VertexId(i as u32))
+        .collect();
+    SparseOperator {
+        matrix: CsMat::new((R * n, n), indptr, indices, data),
+        undefined,
+    }
+}
+
+fn identity5<T: Real>() -> [[T; 5]; 5] {
+    let mut w = [[T::zero(); 5]; 5];
+    for k in 0..5 {
+        w[k][k] = T::one();
+    }
+    w
+}
+
+impl<T: Real> MeshFit<T> {
+    /// The global fitting matrix `M` (`5n × n`, CSR): rows `5i..5i+5` hold the coefficients of
+    /// `(s, t, s², st, t²)` of vertex `i`, i.e. `C_i` in the stencil columns and minus the row
+    /// sums of `C_i` in column `i`. `M f` stacks every vertex's five non-constant field
+    /// coefficients `C_i (f_m − f_i)_m`; `M X` (X one coordinate of the positions) the geometry
+    /// coefficients. Rows of a failed vertex are empty (zero).
+    ///
+    /// Assembled in parallel; the result is identical to a sequential assembly.
+    ///
+    /// # Example
+    /// ```
+    /// use dg_mesh::generators;
+    /// use mesh_fit::{fit_mesh, sparse_mul_vec};
+    /// let mesh = generators::icosphere::<f64>(2, 1.0)?;
+    /// let fit = fit_mesh(&mesh);
+    /// let m = fit.fitting_matrix();
+    /// assert_eq!(m.shape(), (5 * mesh.n_vertices(), mesh.n_vertices()));
+    /// let z: Vec<f64> = mesh.positions().iter().map(|p| p.z).collect();
+    /// let mz = sparse_mul_vec(&m, &z);
+    /// let fields = fit.fit_field(&z);
+    /// for (i, f) in fields.iter().enumerate() {
+    ///     for k in 0..5 {
+    ///         assert!((mz[5 * i + k] - f.coeffs[k + 1]).abs() < 1e-12);
+    ///     }
+    /// }
+    /// # Ok::<(), dg_mesh::MeshError>(())
+    /// ```
+    pub fn fitting_matrix(&self) -> sprs::CsMat<T> {
+        let w = identity5::<T>();
+        assemble_rows::<T, 5>(self, &|_| Some(w)).matrix
+    }
+}
+
+/// `y = A x` for a CSR matrix, in parallel over rows (each row summed in storage order, so the
+/// result does not depend on the thread count).
+///
+/// # Panics
+/// If `A` is not CSR or `x.len()` differs from its number of columns (contract breaches).
+pub fn sparse_mul_vec<T: Real>(a: &CsMat<T>, x: &[T]) -> Vec<T> {
+    assert!(a.is_csr(), "sparse_mul_vec: the matrix must be CSR");
+    assert_eq!(
+        x.len(),
+        a.cols(),
+        "sparse_mul_vec: vector of length {} for {} columns",
+        x.len(),
+        a.cols()
+    );
+    let indptr = a.indptr();
+    let indptr = indptr.raw_storage();
+    let base = indptr.first().copied().unwrap_or(0);
+    let (indices, data) = (a.indices(), a.data());
+    (0..a.rows())
+        .into_par_iter()
+        .with_min_len(4096)
+        .map(|r| {
+            let mut acc = T::zero();
+            for p in indptr[r] - base..indptr[r + 1] - base {
+                acc += data[p] * x[indices[p]];
+            }
+            acc
+        })
+        .collect()
+}

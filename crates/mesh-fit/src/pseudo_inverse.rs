@@ -1,0 +1,200 @@
+//! The weighted least-squares pseudo-inverse `C_i` of a stencil's design matrix.
+//!
+//! Rows are `a_m = (s, t, s², st, t²)` at the stencil points `u_m = (s, t)`, scaled by the
+//! row weights `w_m`. Columns are scaled by the mean 1-ring radius `h`:
+//! `Â = A D⁻¹`, `D = diag(h, h, h², h², h²)`, so the conditioning measures the shape of the
+//! stencil and not its size (the fit is then invariant under scaling, up to round-off).
+//! `C = D⁻¹ (WÂ)⁺ W`, computed
+//! - by Cholesky on the 5×5 normal equations `N = ÂᵀW²Â` when `N` is positive definite and
+//!   `κ(WÂ) ≤ ε^(−1/3)` (where squaring the condition number costs at most a third of the digits),
+//! - otherwise by an SVD of `WÂ`, treating singular values below `tol · σ_max` as zero
+//!   (the minimum-norm least-squares solution for rank-deficient stencils).
+
+use dg_core::{Real, Vector2, epsilon, lit, to_f64};
+use nalgebra::{DMatrix, Matrix5, SVD, Vector5};
+
+use crate::PseudoInverseMethod;
+
+/// The outcome of one pseudo-inverse: `C` column-wise plus diagnostics.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct PinvInfo {
+    pub rank: usize,
+    pub condition: f64,
+    pub method: PseudoInverseMethod,
+}
+
+/// Scaled monomials `(ŝ, t̂, ŝ², ŝt̂, t̂²)` at `u / h`.
+#[inline(always)]
+fn monomials<T: Real>(u: &Vector2<T>, inv_h: T) -> Vector5<T> {
+    let (s, t) = (u.x * inv_h, u.y * inv_h);
+    Vector5::new(s, t, s * s, s * t, t * t)
+}
+
+/// The condition number of `WÂ` from the eigenvalues of `N` (`∞` if `N` is singular).
+fn condition_from_normal<T: Real>(n: &Matrix5<T>) -> f64 {
+    let ev = n.symmetric_eigenvalues();
+    let (mut lo, mut hi) = (ev[0], ev[0]);
+    for k in 1..5 {
+        lo = lo.min(ev[k]);
+        hi = hi.max(ev[k]);
+    }
+    if lo > T::zero() && hi > T::zero() {
+        to_f64((hi / lo).sqrt())
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// Computes the columns `c_m` (5 coefficients each) of `C` for the stencil `points` with
+/// weights `weights` (empty slice = uniform) and length scale `h > 0`, writing them to `out`.
+///
+/// `condition_only` skips the pseudo-inverse and only returns the diagnostics (used by the
+/// automatic stencil policy to decide whether to grow).
+pub(crate) fn pseudo_inverse_into<T: Real>(
+    points: &[Vector2<T>],
+    weights: &[T],
+    h: T,
+    rank_tolerance: f64,
+    out: &mut Vec<[T; 5]>,
+) -> PinvInfo {
+    out.clear();
+    let k = points.len();
+    let inv_h = T::one() / h;
+    let weight = |m: usize| {
+        if weights.is_empty() {
+            T::one()
+        } else {
+            weights[m]
+        }
+    };
+    let d_inv = Vector5::new(inv_h, inv_h, inv_h * inv_h, inv_h * inv_h, inv_h * inv_h);
+
+    if k >= 5 {
+        let mut n = Matrix5::<T>::zeros();
+        for (m, u) in points.iter().enumerate() {
+            let a = monomials(u, inv_h);
+            let w2 = weight(m) * weight(m);
+            // Symmetric rank-one update, upper triangle only.
+            for c in 0..5 {
+                let ac = a[c] * w2;
+                for r in 0..=c {
+                    n[(r, c)] += a[r] * ac;
+                }
+            }
+        }
+        for c in 0..5 {
+            for r in 0..c {
+                n[(c, r)] = n[(r, c)];
+            }
+        }
+        let condition = condition_from_normal(&n);
+        let limit = to_f64(epsilon::<T>()).powf(-1.0 / 3.0);
+        if condition <= limit
+            && let Some(chol) = n.cholesky()
+        {
+            let n_inv = chol.inverse();
+            for (m, u) in points.iter().enumerate() {
+                let a = monomials(u, inv_h);
+                let w2 = weight(m) * weight(m);
+                let c = (n_inv * a).component_mul(&d_inv) * w2;
+                out.push([c[0], c[1], c[2], c[3], c[4]]);
+            }
+            return PinvInfo {
+                rank: 5,
+                condition,
+                method: PseudoInverseMethod::NormalEquations,
+            };
+        }
+    }
+    svd_pseudo_inverse_into(points, &weight, inv_h, &d_inv, rank_tolerance, out)
+}
+
+fn svd_pseudo_inverse_into<T: Real>(
+    points: &[Vector2<T>],
+    weight: &dyn Fn(usize) -> T,
+    inv_h: T,
+    d_inv: &Vector5<T>,
+    rank_tolerance: f64,
+    out: &mut Vec<[T; 5]>,
+) -> PinvInfo {
+    let k = points.len();
+    let mut a = DMatrix::<T>::zeros(k, 5);
+    for (m, u) in points.iter().enumerate() {
+        let row = monomials(u, inv_h) * weight(m);
+        for c in 0..5 {
+            a[(m, c)] = row[c];
+        }
+    }
+    let Some(svd) = SVD::try_new(a, true, true, epsilon::<T>(), 0) else {
+        // The iteration did not converge: report rank 0 and the zero pseudo-inverse.
+        out.extend(std::iter::repeat_n([T::zero(); 5], k));
+        return PinvInfo {
+            rank: 0,
+            condition: f64::INFINITY,
+            method: PseudoInverseMethod::Svd,
+        };
+    };
+    let (Some(u), Some(v_t)) = (svd.u.as_ref(), svd.v_t.as_ref()) else {
+        out.extend(std::iter::repeat_n([T::zero(); 5], k));
+        return PinvInfo {
+            rank: 0,
+            condition: f64::INFINITY,
+            method: PseudoInverseMethod::Svd,
+        };
+    };
+    let sv = &svd.singular_values;
+    let sigma_max = sv.iter().fold(T::zero(), |acc, &s| acc.max(s));
+    let tol_rel = rank_tolerance.max(32.0 * to_f64(epsilon::<T>()));
+    let tol = sigma_max * lit::<T>(tol_rel);
+    let mut rank = 0;
+    let mut sigma_min = sigma_max;
+    for &s in sv.iter() {
+        if s > tol && s > T::zero() {
+            rank += 1;
+            sigma_min = sigma_min.min(s);
+        }
+    }
+    let condition = if rank == 5 {
+        to_f64(sigma_max / sigma_min)
+    } else {
+        f64::INFINITY
+    };
+    for m in 0..k {
+        let mut c = Vector5::<T>::zeros();
+        for (r, &s) in sv.iter().enumerate() {
+            if s > tol && s > T::zero() {
+                let f = u[(m, r)] / s;
+                for q in 0..5 {
+                    c[q] += v_t[(r, q)] * f;
+                }
+            }
+        }
+        let c = c.component_mul(d_inv) * weight(m);
+        out.push([c[0], c[1], c[2], c[3], c[4]]);
+    }
+    PinvInfo {
+        rank,
+        condition,
+        method: PseudoInverseMethod::Svd,
+    }
+}
+
+/// The condition number of the scaled weighted design matrix alone (for the automatic stencil
+/// policy), `∞` for fewer than 5 points or a singular matrix.
+pub(crate) fn design_condition<T: Real>(points: &[Vector2<T>], weights: &[T], h: T) -> f64 {
+    if points.len() < 5 {
+        return f64::INFINITY;
+    }
+    let inv_h = T::one() / h;
+    let mut n = Matrix5::<T>::zeros();
+    for (m, u) in points.iter().enumerate() {
+        let a = monomials(u, inv_h);
+        let w = if weights.is_empty() {
+            T::one()
+        } else {
+            weights[m]
+        };
+        n += a * a.transpose() * (w * w);
+    }
+    condition_from_normal(&n)
+}
