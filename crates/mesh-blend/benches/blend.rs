@@ -1,0 +1,2 @@
+//! Criterion benchmarks of mesh-blend (placeholder until the benches land).
+fn main() {}

@@ -1,0 +1,337 @@
+//! The evaluator: one mesh, its corner coordinates and vertex quadrics, either method, one point
+//! or many.
+
+use dg_core::{FieldOperators, OperatorError, QuadraticField, Quadric, Real, Vector3};
+use dg_mesh::{SurfacePoint, TriMesh};
+use rayon::prelude::*;
+
+use crate::BlendError;
+use crate::blend::BlendedPoint;
+use crate::corners::FaceCorners;
+use crate::frame::{PointGeometry, TriangleFrame};
+use crate::linear::{LinearPoint, VertexEstimate};
+
+/// Which estimator to evaluate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum Method {
+    /// The paper's blended quadrics (§4.2): smooth inside faces, continuous across edges.
+    #[default]
+    Smooth,
+    /// The baseline: vertex estimates interpolated with barycentric weights (see
+    /// [`LinearPoint`]).
+    Linear,
+}
+
+/// Sequential or parallel (rayon) batch evaluation; both give identical results.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum Execution {
+    /// One point after the other on the calling thread.
+    Sequential,
+    /// Points split over the rayon thread pool.
+    #[default]
+    Parallel,
+}
+
+/// The per-point work of either method, done once and reused for the geometry and any number of
+/// fields.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PointFrame<T: Real> {
+    /// The blended patch.
+    Smooth(BlendedPoint<T>),
+    /// The linear baseline.
+    Linear(LinearPoint<T>),
+}
+
+impl<T: Real> PointFrame<T> {
+    /// Position, normal, metric tensor and curvatures.
+    ///
+    /// # Errors
+    /// Linear baseline only: [`BlendError::DegeneratePatch`] if the interpolated normal vanishes.
+    pub fn geometry(&self) -> Result<PointGeometry<T>, BlendError> {
+        match self {
+            Self::Smooth(p) => Ok(p.geometry()),
+            Self::Linear(p) => p.geometry(),
+        }
+    }
+
+    /// Value, gradient, Hessian and Laplacian of a field given by one quadratic per vertex.
+    ///
+    /// # Errors
+    /// [`BlendError::LengthMismatch`] if `fields` does not cover the face's vertices;
+    /// [`BlendError::NonFinite`] for a non-finite result.
+    pub fn field(&self, fields: &[QuadraticField<T>]) -> Result<FieldOperators<T>, BlendError> {
+        match self {
+            Self::Smooth(p) => p.field(fields),
+            Self::Linear(p) => p.field(fields),
+        }
+    }
+
+    /// Linear functionals of (value, ∇f_x, ∇f_y, ∇f_z, Δf) in the corner field coefficients:
+    /// `w[c][o] · coeffs(f_c)` summed over the corners `c` gives output `o`.
+    pub fn field_functionals(&self) -> [[[T; 6]; 5]; 3] {
+        match self {
+            Self::Smooth(p) => p.field_functionals(),
+            Self::Linear(p) => p.field_functionals(),
+        }
+    }
+
+    /// The face and weights of the point.
+    pub fn location(&self) -> (dg_mesh::FaceId, [T; 3]) {
+        match self {
+            Self::Smooth(p) => (p.face, p.bary),
+            Self::Linear(p) => (p.face, p.bary),
+        }
+    }
+
+    /// The vertices of the point's face.
+    pub fn vertices(&self) -> [dg_mesh::VertexId; 3] {
+        match self {
+            Self::Smooth(p) => p.vertices,
+            Self::Linear(p) => p.vertices,
+        }
+    }
+}
+
+/// Geometry and field operators at one point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointEvaluation<T: Real> {
+    /// Shape quantities.
+    pub geometry: PointGeometry<T>,
+    /// One entry per field passed in, in order.
+    pub fields: Vec<FieldOperators<T>>,
+}
+
+/// Evaluates the blended (or linear baseline) operators at surface points of one mesh.
+///
+/// Holds borrowed inputs (the mesh, the corner coordinate table, one geometry quadric per
+/// vertex) and cheap per-face / per-vertex precomputations (triangle frames, vertex estimates
+/// for the baseline). Building one for each [`Method`] over the same inputs is cheap.
+#[derive(Debug, Clone)]
+pub struct SurfaceEvaluator<'a, T: Real> {
+    mesh: &'a TriMesh<T>,
+    corners: &'a FaceCorners<T>,
+    quadrics: &'a [Quadric<T>],
+    method: Method,
+    frames: Vec<Option<TriangleFrame<T>>>,
+    estimates: Vec<Result<VertexEstimate<T>, OperatorError>>,
+}
+
+impl<'a, T: Real> SurfaceEvaluator<'a, T> {
+    /// An evaluator of `method` over `mesh` with corner coordinates `corners` (built from the
+    /// polar coordinates the quadrics were fitted in) and one geometry quadric per vertex.
+    ///
+    /// # Errors
+    /// [`BlendError::LengthMismatch`] if `quadrics.len() != n_vertices`;
+    /// [`BlendError::CornerTableMismatch`] if the table has another number of faces.
+    pub fn try_new(
+        mesh: &'a TriMesh<T>,
+        corners: &'a FaceCorners<T>,
+        quadrics: &'a [Quadric<T>],
+        method: Method,
+    ) -> Result<Self, BlendError> {
+        if quadrics.len() != mesh.n_vertices() {
+            return Err(BlendError::LengthMismatch {
+                what: "quadrics",
+                found: quadrics.len(),
+                expected: mesh.n_vertices(),
+            });
+        }
+        if corners.n_faces() != mesh.n_faces() {
+            return Err(BlendError::CornerTableMismatch {
+                found: corners.n_faces(),
+                expected: mesh.n_faces(),
+            });
+        }
+        let frames = (0..mesh.n_faces())
+            .map(|f| TriangleFrame::of_face(mesh, dg_mesh::FaceId(f as u32)))
+            .collect();
+        let estimates = match method {
+            Method::Smooth => Vec::new(),
+            Method::Linear => quadrics.iter().map(VertexEstimate::try_new).collect(),
+        };
+        Ok(Self {
+            mesh,
+            corners,
+            quadrics,
+            method,
+            frames,
+            estimates,
+        })
+    }
+
+    /// The method evaluated.
+    pub fn method(&self) -> Method {
+        self.method
+    }
+
+    /// The mesh.
+    pub fn mesh(&self) -> &'a TriMesh<T> {
+        self.mesh
+    }
+
+    /// The vertex quadrics.
+    pub fn quadrics(&self) -> &'a [Quadric<T>] {
+        self.quadrics
+    }
+
+    /// The per-point work at `p`: for [`Method::Smooth`] the three corner maps, the blended
+    /// quadric and its metric data; for [`Method::Linear`] the corner estimates and rotations.
+    ///
+    /// # Errors
+    /// [`BlendError::FaceOutOfRange`], [`BlendError::NonFinite`] weights,
+    /// [`BlendError::DegenerateFace`], [`BlendError::DegenerateCorner`],
+    /// [`BlendError::DegeneratePatch`] (blended patch or, for the baseline, a vertex quadric),
+    /// [`BlendError::OppositeNormals`] (baseline).
+    pub fn frame(&self, p: &SurfacePoint<T>) -> Result<PointFrame<T>, BlendError> {
+        let face = p.face;
+        if face.index() >= self.mesh.n_faces() {
+            return Err(BlendError::FaceOutOfRange {
+                face,
+                n_faces: self.mesh.n_faces(),
+            });
+        }
+        if p.bary.iter().any(|b| !b.is_finite()) {
+            return Err(BlendError::NonFinite { face });
+        }
+        let frame = self.frames[face.index()].ok_or(BlendError::DegenerateFace { face })?;
+        let vertices = self.mesh.face_vertices(face);
+        let positions = self.mesh.face_positions(face);
+        match self.method {
+            Method::Smooth => BlendedPoint::build(
+                face,
+                vertices,
+                p.bary,
+                frame,
+                self.corners.coords(face),
+                positions,
+                vertices.map(|v| &self.quadrics[v.index()]),
+            )
+            .map(PointFrame::Smooth),
+            Method::Linear => {
+                let mut estimates = [None; 3];
+                for c in 0..3 {
+                    estimates[c] = Some(
+                        self.estimates[vertices[c].index()]
+                            .map_err(|source| BlendError::DegeneratePatch { face, source })?,
+                    );
+                }
+                LinearPoint::build(
+                    face,
+                    vertices,
+                    p.bary,
+                    frame,
+                    positions,
+                    estimates.map(|e| e.expect("filled above")),
+                )
+                .map(PointFrame::Linear)
+            }
+        }
+    }
+
+    /// Position, normal, metric tensor and curvatures at `p`.
+    ///
+    /// # Errors
+    /// As [`frame`](Self::frame) and [`PointFrame::geometry`].
+    pub fn geometry(&self, p: &SurfacePoint<T>) -> Result<PointGeometry<T>, BlendError> {
+        self.frame(p)?.geometry()
+    }
+
+    /// Geometry and the operators of every field in `fields` (each one quadratic per vertex)
+    /// at `p`, from one [`PointFrame`].
+    ///
+    /// # Errors
+    /// As [`frame`](Self::frame), [`PointFrame::geometry`] and [`PointFrame::field`];
+    /// [`BlendError::LengthMismatch`] if a field is not one quadratic per vertex.
+    pub fn evaluate(
+        &self,
+        p: &SurfacePoint<T>,
+        fields: &[&[QuadraticField<T>]],
+    ) -> Result<PointEvaluation<T>, BlendError> {
+        self.check_fields(fields)?;
+        self.evaluate_unchecked(p, fields)
+    }
+
+    fn check_fields(&self, fields: &[&[QuadraticField<T>]]) -> Result<(), BlendError> {
+        for f in fields {
+            if f.len() != self.mesh.n_vertices() {
+                return Err(BlendError::LengthMismatch {
+                    what: "field",
+                    found: f.len(),
+                    expected: self.mesh.n_vertices(),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    fn evaluate_unchecked(
+        &self,
+        p: &SurfacePoint<T>,
+        fields: &[&[QuadraticField<T>]],
+    ) -> Result<PointEvaluation<T>, BlendError> {
+        let frame = self.frame(p)?;
+        let geometry = frame.geometry()?;
+        let fields = fields
+            .iter()
+            .map(|f| frame.field(f))
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(PointEvaluation { geometry, fields })
+    }
+
+    /// [`frame`](Self::frame) at every point, one result per point.
+    pub fn frames(
+        &self,
+        points: &[SurfacePoint<T>],
+        execution: Execution,
+    ) -> Vec<Result<PointFrame<T>, BlendError>> {
+        map_points(points, execution, |p| self.frame(p))
+    }
+
+    /// [`geometry`](Self::geometry) at every point, one result per point.
+    pub fn geometry_batch(
+        &self,
+        points: &[SurfacePoint<T>],
+        execution: Execution,
+    ) -> Vec<Result<PointGeometry<T>, BlendError>> {
+        map_points(points, execution, |p| self.geometry(p))
+    }
+
+    /// [`evaluate`](Self::evaluate) at every point, one result per point (a degenerate point
+    /// does not stop the others).
+    ///
+    /// # Errors
+    /// [`BlendError::LengthMismatch`] (for the whole batch) if a field is not one quadratic per
+    /// vertex.
+    pub fn evaluate_batch(
+        &self,
+        points: &[SurfacePoint<T>],
+        fields: &[&[QuadraticField<T>]],
+        execution: Execution,
+    ) -> Result<Vec<Result<PointEvaluation<T>, BlendError>>, BlendError> {
+        self.check_fields(fields)?;
+        Ok(map_points(points, execution, |p| {
+            self.evaluate_unchecked(p, fields)
+        }))
+    }
+
+    /// The blended (or, for the baseline, interpolated) position at `p`: shorthand for
+    /// `geometry(p)?.position`.
+    ///
+    /// # Errors
+    /// As [`geometry`](Self::geometry).
+    pub fn position(&self, p: &SurfacePoint<T>) -> Result<Vector3<T>, BlendError> {
+        Ok(self.geometry(p)?.position)
+    }
+}
+
+fn map_points<T, R, F>(points: &[SurfacePoint<T>], execution: Execution, f: F) -> Vec<R>
+where
+    T: Real,
+    R: Send,
+    F: Fn(&SurfacePoint<T>) -> R + Sync + Send,
+{
+    match execution {
+        Execution::Sequential => points.iter().map(f).collect(),
+        Execution::Parallel => points.par_iter().with_min_len(256).map(f).collect(),
+    }
+}
