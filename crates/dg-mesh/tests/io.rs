@@ -629,6 +629,11 @@ enum Mutation {
     InsertDigits {
         at: usize,
     },
+    /// Replaces the `run`-th run of ASCII digits (a count, an index, a coordinate) by `value`.
+    ReplaceNumber {
+        run: usize,
+        value: &'static str,
+    },
 }
 
 fn mutation() -> impl Strategy<Value = Mutation> {
@@ -638,6 +643,19 @@ fn mutation() -> impl Strategy<Value = Mutation> {
         (any::<usize>(), prop::collection::vec(any::<u8>(), 1..8))
             .prop_map(|(at, bytes)| Mutation::Insert { at, bytes }),
         any::<usize>().prop_map(|at| Mutation::InsertDigits { at }),
+        (
+            // Header counts are among the first numbers of a file: favour them.
+            prop_oneof![0usize..12, any::<usize>()],
+            prop::sample::select(vec![
+                "0",
+                "2",
+                "-1",
+                "4294967295",
+                "1999999999",
+                "99999999999999999999"
+            ])
+        )
+            .prop_map(|(run, value)| Mutation::ReplaceNumber { run, value }),
     ]
 }
 
@@ -659,6 +677,25 @@ fn apply(bytes: &mut Vec<u8>, m: &Mutation) {
             let i = at % (bytes.len() + 1);
             bytes.splice(i..i, b"999999999".iter().copied());
         }
+        Mutation::ReplaceNumber { run, value } => {
+            let mut runs = Vec::new();
+            let mut i = 0;
+            while i < bytes.len() {
+                if bytes[i].is_ascii_digit() {
+                    let start = i;
+                    while i < bytes.len() && bytes[i].is_ascii_digit() {
+                        i += 1;
+                    }
+                    runs.push(start..i);
+                } else {
+                    i += 1;
+                }
+            }
+            if !runs.is_empty() {
+                let range = runs[run % runs.len()].clone();
+                bytes.splice(range, value.bytes());
+            }
+        }
     }
 }
 
@@ -666,8 +703,20 @@ fn apply(bytes: &mut Vec<u8>, m: &Mutation) {
 /// anything near this means an allocation was sized from a declared count.
 const PEAK_GROWTH_LIMIT: u64 = 1 << 30;
 
+/// 256 cases by default (debug runs stay fast); `PROPTEST_CASES` raises it.
+fn fuzz_config() -> ProptestConfig {
+    let cases = std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(256);
+    ProptestConfig {
+        cases,
+        ..ProptestConfig::default()
+    }
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(256))]
+    #![proptest_config(fuzz_config())]
 
     #[test]
     fn random_bytes_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..2048), prefix in 0usize..5) {
