@@ -43,7 +43,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut field = None;
     for _ in 0..repeats.max(1) {
         let t = Instant::now();
-        let f = solver.solve(&[GeodesicSource::Vertex(dg_mesh::VertexId(source as u32))], &GeodesicOptions::default())?;
+        let f = solver.solve(
+            &[GeodesicSource::Vertex(dg_mesh::VertexId(source as u32))],
+            &GeodesicOptions::default(),
+        )?;
         best = best.min(t.elapsed().as_secs_f64());
         field = Some(f);
     }
@@ -65,7 +68,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let v: usize = cols[0].parse()?;
             let r: f64 = cols[1].parse()?;
             let e = (d[v] - r).abs();
-            if !(e <= max_err) {
+            if e.is_nan() || e > max_err {
                 max_err = e;
                 worst = v;
             }

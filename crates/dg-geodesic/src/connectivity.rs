@@ -113,12 +113,15 @@ impl<T: Real> Connectivity<T> {
             for i in 0..3 {
                 let (a, b) = (f[i], f[(i + 1) % 3]);
                 let h = (3 * face + i) as u32;
-                if directed.contains_key(&(a, b)) {
-                    if strict {
-                        return Err(GeodesicError::NonManifoldEdge { a, b, face });
+                match directed.entry((a, b)) {
+                    std::collections::hash_map::Entry::Occupied(_) => {
+                        if strict {
+                            return Err(GeodesicError::NonManifoldEdge { a, b, face });
+                        }
                     }
-                } else {
-                    directed.insert((a, b), h);
+                    std::collections::hash_map::Entry::Vacant(e) => {
+                        e.insert(h);
+                    }
                 }
             }
         }

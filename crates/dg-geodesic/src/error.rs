@@ -78,6 +78,8 @@ pub enum GeodesicError {
     },
     /// [`GeodesicField::distance_at`](crate::GeodesicField::distance_at) was called on a
     /// field solved without `keep_windows`.
-    #[error("the field was solved without keep_windows; re-solve with GeodesicOptions::keep_windows = true")]
+    #[error(
+        "the field was solved without keep_windows; re-solve with GeodesicOptions::keep_windows = true"
+    )]
     WindowsNotKept,
 }

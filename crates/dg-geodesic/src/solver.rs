@@ -270,7 +270,7 @@ impl<T: Real> GeodesicSolver<T> {
             return Err(GeodesicError::NoSources);
         }
         if let Some(m) = options.max_distance
-            && !(m >= T::zero())
+            && (m.partial_cmp(&T::zero()).is_none() || m < T::zero())
         {
             return Err(GeodesicError::InvalidMaxDistance { value: to_f64(m) });
         }
@@ -691,7 +691,7 @@ impl<'a, T: Real> Run<'a, T> {
             let v = e.vertex as usize;
             if e.kind == KIND_EMIT {
                 if to_f64(self.dist[v]) != e.key
-                    || !(self.dist[v] < self.emitted[v] - self.tol * self.conn.vscale[v])
+                    || self.dist[v] >= self.emitted[v] - self.tol * self.conn.vscale[v]
                 {
                     continue;
                 }
@@ -945,7 +945,7 @@ impl<'a, T: Real> Run<'a, T> {
             let tol = self.tol * e.len;
             for k in self.done[h] as usize..self.edge_win[h].len() {
                 let mut w = self.edge_win[h][k];
-                if !(w.b1 >= w.b0) {
+                if w.b1 < w.b0 {
                     continue;
                 }
                 if !self.trim(&mut w) {

@@ -1,4 +1,6 @@
 //! Integration tests of dg-geodesic (one test binary).
 
 mod common;
+mod errors;
+mod properties;
 mod reference;
