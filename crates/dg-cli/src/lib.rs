@@ -3,6 +3,16 @@
 //!
 //! The command itself (`src/main.rs`) is thin: argument parsing, files, progress bars and
 //! pictures; every number it prints comes from the workspace's numeric crates.
+//!
+//! - [`render`]: z-buffered software rasterisation with colour maps, colour bar, isolines
+//!   and glyphs, written as PNG.
+//! - [`input`]: vertex-value files, sample files (`face,alpha,beta`) and option values.
+//! - [`output`]: CSV tables.
 #![deny(missing_docs)]
 
+mod error;
+pub mod input;
+pub mod output;
 pub mod render;
+
+pub use error::InputError;

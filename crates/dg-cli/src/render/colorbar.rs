@@ -79,7 +79,7 @@ impl ColourBarLayout {
     /// The layout used for an image of the given size whose right `panel_width` pixels are
     /// reserved for the bar.
     pub fn for_image(width: u32, height: u32, panel_width: u32) -> Self {
-        let font_scale = (height / 400).clamp(1, 4);
+        let font_scale = (height / 300).clamp(1, 4);
         let x0 = i64::from(width) - i64::from(panel_width) + i64::from(panel_width / 10);
         let y0 = i64::from(height) * 15 / 100;
         Self {

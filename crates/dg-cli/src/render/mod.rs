@@ -416,7 +416,7 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Rendering, Rende
             }
             let diffuse = dot(n, light).max(0.0);
             let half = normalize(add_scaled(light, 1.0, to_eye)).unwrap_or(to_eye);
-            let specular = dot(n, half).max(0.0).powi(48);
+            let specular = dot(n, half).max(0.0).powi(40);
             (diffuse, specular)
         })
         .collect();
@@ -441,7 +441,7 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Rendering, Rende
             };
             let colour = if options.shading {
                 let (diffuse, specular) = face_light[face as usize];
-                base.map(|c| encode_srgb(c * (0.22 + 0.78 * diffuse) + 0.18 * specular))
+                base.map(|c| encode_srgb(c * (0.25 + 0.75 * diffuse) + 0.08 * specular))
             } else {
                 base.map(encode_srgb)
             };

@@ -1,0 +1,146 @@
+//! Exit codes and messages: 2 for usage errors, 1 for bad input, one line, never a panic.
+
+use crate::common::*;
+
+#[test]
+fn usage_errors_exit_with_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let (p, f) = grid(2);
+    let mesh = write_obj(dir.path(), "grid.obj", &p, &f);
+    let m = s(&mesh);
+    for args in [
+        vec![],
+        vec!["frobnicate"],
+        vec!["info"],
+        vec!["info", m, "extra"],
+        vec!["geodesic", m],
+        vec!["geodesic", m, "--source", "1,x"],
+        vec!["geodesic", m, "--source-point", "1:0.5"],
+        vec!["geodesic", m, "--source", "1", "-o", "out.txt"],
+        vec!["geodesic", m, "--source", "1", "-o", "out.obj"],
+        vec!["field", m],
+        vec!["field", m, "--values", "a", "--geodesic", "1"],
+        vec!["sample", m, "--regular", "2"],
+        vec!["reconstruct", m, "--subdivisions", "2", "-o", "x.csv"],
+        vec!["render", m, "-o", "x.png"],
+        vec!["render", m, "--values", "v.txt", "-o", "x.jpg"],
+        vec![
+            "render", m, "--values", "v.txt", "--view", "a,b", "-o", "x.png",
+        ],
+        vec![
+            "render", m, "--values", "v.txt", "--size", "0x10", "-o", "x.png",
+        ],
+        vec!["render", m, "--quantity", "curvature", "-o", "x.png"],
+        vec!["--threads", "0", "info", m],
+        vec!["curvature", m, "--method", "quadratic"],
+    ] {
+        let o = dg(&args);
+        bad_usage(&o);
+    }
+}
+
+#[test]
+fn help_and_version_succeed() {
+    let out = ok(&dg(&["--help"]));
+    for command in [
+        "info",
+        "curvature",
+        "geodesic",
+        "field",
+        "sample",
+        "reconstruct",
+        "render",
+        "demo",
+    ] {
+        assert!(out.contains(command), "help lists {command}");
+    }
+    assert!(ok(&dg(&["--version"])).starts_with("dg "));
+    assert!(ok(&dg(&["render", "--help"])).contains("--isolines"));
+}
+
+#[test]
+fn missing_and_unknown_mesh_files_are_input_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let missing = dir.path().join("nothing.obj");
+    bad_input(&dg(&["info", s(&missing)]), &["nothing.obj"]);
+    let txt = write_text(dir.path(), "mesh.txt", "v 0 0 0\n");
+    bad_input(&dg(&["info", s(&txt)]), &["mesh.txt"]);
+    let garbage = write_text(dir.path(), "g.obj", "v 0 0 zero\nf 1 2 3\n");
+    bad_input(&dg(&["info", s(&garbage)]), &["g.obj", "line 1"]);
+    bad_input(&dg(&["geodesic", s(&garbage), "--source", "0"]), &["g.obj"]);
+}
+
+#[test]
+fn sources_outside_the_mesh_are_input_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let (p, f) = grid(2);
+    let mesh = write_obj(dir.path(), "grid.obj", &p, &f);
+    let m = s(&mesh);
+    bad_input(&dg(&["geodesic", m, "--source", "9"]), &["grid.obj", "9"]);
+    bad_input(
+        &dg(&["geodesic", m, "--source-point", "8:0.1:0.1"]),
+        &["grid.obj", "8"],
+    );
+    bad_input(
+        &dg(&["geodesic", m, "--source-point", "0:0.9:0.9"]),
+        &["grid.obj"],
+    );
+    bad_input(
+        &dg(&["render", m, "--quantity", "geodesic:100", "-o", "x.png"]),
+        &["grid.obj", "100"],
+    );
+}
+
+#[test]
+fn every_file_of_the_malformed_corpus_is_a_one_line_input_error() {
+    let corpus = std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../dg-mesh/tests/corpus"
+    ));
+    if !corpus.is_dir() {
+        eprintln!("skipped: no corpus at {}", corpus.display());
+        return;
+    }
+    let mut checked = 0;
+    for entry in std::fs::read_dir(corpus).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "md") {
+            continue;
+        }
+        let name = path.file_name().unwrap().to_str().unwrap().to_string();
+        bad_input(&dg(&["info", s(&path)]), &[&name]);
+        bad_input(&dg(&["geodesic", s(&path), "--source", "0"]), &[&name]);
+        checked += 1;
+    }
+    assert!(checked >= 20, "only {checked} corpus files");
+}
+
+#[test]
+fn commands_without_numerics_yet_say_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let (p, f) = grid(2);
+    let mesh = write_obj(dir.path(), "grid.obj", &p, &f);
+    let m = s(&mesh);
+    let values = write_text(dir.path(), "v.txt", &"1\n".repeat(9));
+    let samples = dir.path().join("s.csv");
+    for args in [
+        vec!["curvature", m],
+        vec!["field", m, "--values", s(&values)],
+        vec!["sample", m, "--regular", "2", "-o", s(&samples)],
+        vec!["reconstruct", m, "--subdivisions", "2", "-o", "r.ply"],
+        vec!["render", m, "--quantity", "K", "-o", "k.png"],
+        vec![
+            "render",
+            m,
+            "--values",
+            s(&values),
+            "--glyphs",
+            "gradient",
+            "-o",
+            "k.png",
+        ],
+        vec!["demo", "-o", s(dir.path())],
+    ] {
+        bad_input(&dg(&args), &["not yet available"]);
+    }
+}

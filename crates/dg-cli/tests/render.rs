@@ -1,0 +1,143 @@
+//! `dg render`: the PNG decodes, has the requested size and shows the field.
+
+use std::path::Path;
+
+use crate::common::*;
+
+fn decode(path: &Path) -> (u32, u32, Vec<u8>) {
+    let file = std::io::BufReader::new(std::fs::File::open(path).unwrap());
+    let mut reader = png::Decoder::new(file).read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    assert_eq!(info.color_type, png::ColorType::Rgb);
+    buf.truncate(info.buffer_size());
+    (info.width, info.height, buf)
+}
+
+fn lightness(p: [u8; 3]) -> f64 {
+    // Rec. 709 luma of the sRGB values: enough to order dark and light colours.
+    0.2126 * f64::from(p[0]) + 0.7152 * f64::from(p[1]) + 0.0722 * f64::from(p[2])
+}
+
+#[test]
+fn values_file_on_a_flat_grid_seen_from_above() {
+    let dir = tempfile::tempdir().unwrap();
+    let (p, f) = grid(8);
+    let mesh = write_obj(dir.path(), "grid.obj", &p, &f);
+    let mut text = String::from("# f = x\n");
+    for v in &p {
+        text.push_str(&format!("{}\n\n", v[0]));
+    }
+    let values = write_text(dir.path(), "x.txt", &text);
+    let png = dir.path().join("x.png");
+    ok(&dg(&[
+        "render",
+        s(&mesh),
+        "--values",
+        s(&values),
+        "--view",
+        "0,90",
+        "--size",
+        "400x300",
+        "-o",
+        s(&png),
+    ]));
+    let (w, h, rgb) = decode(&png);
+    assert_eq!((w, h), (400, 300));
+    let px = |x: u32, y: u32| {
+        let i = 3 * (y * w + x) as usize;
+        [rgb[i], rgb[i + 1], rgb[i + 2]]
+    };
+    assert_eq!(px(0, 0), [255, 255, 255], "white background");
+    // Along the middle row of the drawing area (left of the colour bar) the surface runs from
+    // x = 0 (dark purple) to x = 1 (light yellow), getting lighter.
+    let y = h / 2;
+    let row: Vec<[u8; 3]> = (0..w * 3 / 4)
+        .map(|x| px(x, y))
+        .filter(|p| *p != [255, 255, 255])
+        .collect();
+    assert!(row.len() > 100, "the square is drawn");
+    let (first, last) = (row[0], row[row.len() - 1]);
+    assert!(first[2] > first[1], "left end purple: {first:?}");
+    assert!(
+        last[0] > last[2] && last[1] > last[2],
+        "right end yellow: {last:?}"
+    );
+    let step = row.len() / 8;
+    for k in 1..8 {
+        assert!(lightness(row[k * step]) > lightness(row[(k - 1) * step]));
+    }
+    // The colour bar on the right: a column with both ends of the map.
+    let bar: Vec<[u8; 3]> = (0..h).map(|y| px(w - 90 + 9 + 6, y)).collect();
+    let c = |p: &[u8; 3]| p.map(i32::from);
+    assert!(
+        bar.iter().map(c).any(|p| p[2] > p[1] + 30),
+        "dark end of the bar"
+    );
+    assert!(
+        bar.iter().map(c).any(|p| p[0] > p[2] + 60),
+        "light end of the bar"
+    );
+}
+
+#[test]
+fn geodesic_quantity_with_isolines_renders() {
+    let dir = tempfile::tempdir().unwrap();
+    let (p, f) = octahedron();
+    let mesh = write_obj(dir.path(), "octa.obj", &p, &f);
+    let png = dir.path().join("g.png");
+    ok(&dg(&[
+        "render",
+        s(&mesh),
+        "--quantity",
+        "geodesic:0",
+        "--isolines",
+        "5",
+        "--size",
+        "320x240",
+        "-o",
+        s(&png),
+    ]));
+    let (w, h, rgb) = decode(&png);
+    assert_eq!((w, h), (320, 240));
+    let non_white = rgb.chunks(3).filter(|p| *p != [255, 255, 255]).count();
+    assert!(non_white > 1000);
+}
+
+#[test]
+fn bad_values_files_are_input_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let (p, f) = grid(2);
+    let mesh = write_obj(dir.path(), "grid.obj", &p, &f);
+    let png = dir.path().join("x.png");
+    let short = write_text(dir.path(), "short.txt", "1\n2\n");
+    bad_input(
+        &dg(&["render", s(&mesh), "--values", s(&short), "-o", s(&png)]),
+        &["short.txt", "2 values", "9 vertices"],
+    );
+    let junk = write_text(dir.path(), "junk.txt", "1\n2\nthree\n");
+    bad_input(
+        &dg(&["render", s(&mesh), "--values", s(&junk), "-o", s(&png)]),
+        &["junk.txt", "line 3", "three"],
+    );
+    let missing = dir.path().join("missing.txt");
+    bad_input(
+        &dg(&["render", s(&mesh), "--values", s(&missing), "-o", s(&png)]),
+        &["missing.txt"],
+    );
+    assert!(!png.exists(), "no picture is written on error");
+    // A folder that does not exist for the output.
+    let values = write_text(dir.path(), "v.txt", &"0.5\n".repeat(9));
+    let nowhere = dir.path().join("no/such/x.png");
+    bad_input(
+        &dg(&[
+            "render",
+            s(&mesh),
+            "--values",
+            s(&values),
+            "-o",
+            s(&nowhere),
+        ]),
+        &["x.png"],
+    );
+}
