@@ -1,1 +1,7 @@
 //! Integration tests of mesh-fit (one binary).
+
+mod accuracy;
+mod exactness;
+mod global;
+mod laplacian;
+mod support;
