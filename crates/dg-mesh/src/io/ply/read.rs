@@ -407,7 +407,16 @@ fn read_body<T: Real, B: Body>(
         // `min_size` bytes, so a count that cannot fit fails now, before anything is allocated.
         if B::BINARY && (element.count as u128) * (min_size as u128) > body.remaining() as u128 {
             let index = body.remaining() / min_size.max(1);
-            return Err(error(&body, index, BodyError::End));
+            return Err(truncated(
+                file,
+                body.location(&element.name, index),
+                format!(
+                    "{} `{}` elements of at least {min_size} bytes each, but only {} bytes remain",
+                    element.count,
+                    element.name,
+                    body.remaining()
+                ),
+            ));
         }
         let capacity = capped_capacity(element.count, body.remaining(), min_size);
         match element.name.as_str() {
