@@ -552,6 +552,13 @@ fn corpus_files_give_their_documented_errors() {
                 message.contains(name),
                 "{name}: the message names the file: {message}"
             );
+            assert_eq!(Path::new(err.file()), corpus(name));
+            if let Some(at) = err.location() {
+                assert!(
+                    message.contains(&at.to_string()),
+                    "{name}: the message names {at}: {message}"
+                );
+            }
         }
     }
 }

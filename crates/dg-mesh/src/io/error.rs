@@ -186,6 +186,47 @@ pub enum IoError {
     },
 }
 
+impl IoError {
+    /// The file the error is about (`<memory>` for the in-memory readers, `<writer>` for writers
+    /// given a bare `Write`).
+    pub fn file(&self) -> &str {
+        match self {
+            IoError::Io { file, .. }
+            | IoError::UnknownFormat { file, .. }
+            | IoError::Empty { file }
+            | IoError::Malformed { file, .. }
+            | IoError::Truncated { file, .. }
+            | IoError::TrailingData { file, .. }
+            | IoError::SizeMismatch { file, .. }
+            | IoError::IndexOutOfRange { file, .. }
+            | IoError::NonFiniteCoordinate { file, .. }
+            | IoError::Unsupported { file, .. }
+            | IoError::InvalidMesh { file, .. }
+            | IoError::InvalidAttribute { file, .. } => file,
+        }
+    }
+
+    /// Where in the file the error is, when it is at one place.
+    ///
+    /// ```
+    /// use dg_mesh::io::{Format, IoError, Location, parse_mesh_bytes};
+    /// let err = parse_mesh_bytes::<f64>(b"v 0 0 0\nv 1 0 x\n", Format::Obj, "a.obj").unwrap_err();
+    /// assert_eq!(err.file(), "a.obj");
+    /// assert_eq!(err.location(), Some(&Location::Line(2)));
+    /// ```
+    pub fn location(&self) -> Option<&Location> {
+        match self {
+            IoError::Malformed { at, .. }
+            | IoError::Truncated { at, .. }
+            | IoError::TrailingData { at, .. }
+            | IoError::IndexOutOfRange { at, .. }
+            | IoError::NonFiniteCoordinate { at, .. }
+            | IoError::Unsupported { at, .. } => Some(at),
+            _ => None,
+        }
+    }
+}
+
 /// Shortens a token for an error message: at most 40 bytes, lossily decoded.
 pub(crate) fn snippet(bytes: &[u8]) -> String {
     const MAX: usize = 40;

@@ -4,7 +4,7 @@
 //! [`read_mesh`] picks the format from the file extension (`obj`, `ply`, `off`, `stl`, any
 //! case), reads the whole file, parses it and validates the triangles with
 //! [`TriMesh::try_new`]. The per-format readers [`read_obj`], [`read_ply`], [`read_off`] and
-//! [`read_stl`] take any [`BufRead`] (a `&[u8]` works), and [`parse_mesh_bytes`] returns the raw
+//! [`read_stl`] take any [`Read`] (a `&[u8]` or a `File`; it is read to the end), and [`parse_mesh_bytes`] returns the raw
 //! arrays without validation, for repairing a mesh that [`TriMesh::try_new`] refuses.
 //!
 //! | format | encodings | what is read | what is ignored (and reported) |
@@ -64,7 +64,7 @@ mod text;
 mod write;
 
 use std::fs;
-use std::io::{BufRead, BufWriter, Write};
+use std::io::{BufWriter, Read, Write};
 use std::path::Path;
 
 use dg_core::{Real, Vector3};
@@ -312,7 +312,7 @@ pub fn read_mesh<T: Real>(path: impl AsRef<Path>) -> Result<LoadedMesh<T>, IoErr
 }
 
 /// Reads all of `reader` and parses it as `format`.
-fn read_from<T: Real>(mut reader: impl BufRead, format: Format) -> Result<LoadedMesh<T>, IoError> {
+fn read_from<T: Real>(mut reader: impl Read, format: Format) -> Result<LoadedMesh<T>, IoError> {
     let mut bytes = Vec::new();
     reader
         .read_to_end(&mut bytes)
@@ -327,7 +327,7 @@ fn read_from<T: Real>(mut reader: impl BufRead, format: Format) -> Result<Loaded
 ///
 /// # Errors
 /// As [`read_mesh`].
-pub fn read_obj<T: Real>(reader: impl BufRead) -> Result<LoadedMesh<T>, IoError> {
+pub fn read_obj<T: Real>(reader: impl Read) -> Result<LoadedMesh<T>, IoError> {
     read_from(reader, Format::Obj)
 }
 
@@ -335,7 +335,7 @@ pub fn read_obj<T: Real>(reader: impl BufRead) -> Result<LoadedMesh<T>, IoError>
 ///
 /// # Errors
 /// As [`read_mesh`].
-pub fn read_ply<T: Real>(reader: impl BufRead) -> Result<LoadedMesh<T>, IoError> {
+pub fn read_ply<T: Real>(reader: impl Read) -> Result<LoadedMesh<T>, IoError> {
     read_from(reader, Format::Ply)
 }
 
@@ -343,7 +343,7 @@ pub fn read_ply<T: Real>(reader: impl BufRead) -> Result<LoadedMesh<T>, IoError>
 ///
 /// # Errors
 /// As [`read_mesh`].
-pub fn read_off<T: Real>(reader: impl BufRead) -> Result<LoadedMesh<T>, IoError> {
+pub fn read_off<T: Real>(reader: impl Read) -> Result<LoadedMesh<T>, IoError> {
     read_from(reader, Format::Off)
 }
 
@@ -351,7 +351,7 @@ pub fn read_off<T: Real>(reader: impl BufRead) -> Result<LoadedMesh<T>, IoError>
 ///
 /// # Errors
 /// As [`read_mesh`].
-pub fn read_stl<T: Real>(reader: impl BufRead) -> Result<LoadedMesh<T>, IoError> {
+pub fn read_stl<T: Real>(reader: impl Read) -> Result<LoadedMesh<T>, IoError> {
     read_from(reader, Format::Stl)
 }
 
