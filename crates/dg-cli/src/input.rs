@@ -232,7 +232,7 @@ pub fn parse_range(text: &str) -> Result<(f64, f64), InputError> {
     }
 }
 
-/// Parses an image size `WxH` (each side 1 to 16384 pixels).
+/// Parses an image size `WxH` (each side 1 to 8192 pixels, at most 4096 × 4096 pixels in all).
 ///
 /// # Errors
 /// [`InputError::BadValue`].
@@ -243,14 +243,15 @@ pub fn parse_range(text: &str) -> Result<(f64, f64), InputError> {
 /// ```
 pub fn parse_size(text: &str) -> Result<(u32, u32), InputError> {
     let bad = || InputError::BadValue {
-        expected: "WxH in pixels, e.g. 1024x768 (each side 1..=16384)",
+        expected: "WxH in pixels, e.g. 1024x768 (each side 1..=8192, at most 4096x4096 pixels)",
         found: snippet(text),
     };
     let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
     let w: u32 = w.trim().parse().map_err(|_| bad())?;
     let h: u32 = h.trim().parse().map_err(|_| bad())?;
     let max = crate::render::MAX_IMAGE_SIDE;
-    if (1..=max).contains(&w) && (1..=max).contains(&h) {
+    let pixels = u64::from(w) * u64::from(h);
+    if (1..=max).contains(&w) && (1..=max).contains(&h) && pixels <= crate::render::MAX_PIXELS {
         Ok((w, h))
     } else {
         Err(bad())
@@ -407,6 +408,8 @@ mod tests {
         assert!(parse_size("0x10").is_err());
         assert!(parse_size("10x").is_err());
         assert!(parse_size("100000x10").is_err());
+        assert!(parse_size("8192x8192").is_err());
+        assert_eq!(parse_size("8192x100").unwrap(), (8192, 100));
         for name in [
             "K",
             "H",

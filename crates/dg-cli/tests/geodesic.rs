@@ -115,3 +115,29 @@ fn unreachable_vertices_get_infinity() {
     assert!(d[..6].iter().all(|x| x.is_finite()));
     assert!(d[6..].iter().all(|x| *x == f64::INFINITY));
 }
+
+#[test]
+fn thread_count_does_not_change_the_output() {
+    let dir = tempfile::tempdir().unwrap();
+    let (p, f) = grid(5);
+    let mesh = write_obj(dir.path(), "grid.obj", &p, &f);
+    let one = ok(&dg(&[
+        "--threads",
+        "1",
+        "geodesic",
+        s(&mesh),
+        "--source",
+        "3,20",
+    ]));
+    let two = ok(&dg(&[
+        "geodesic",
+        s(&mesh),
+        "--source",
+        "3,20",
+        "--threads",
+        "2",
+    ]));
+    let all = ok(&dg(&["geodesic", s(&mesh), "--source", "3,20"]));
+    assert_eq!(one, two);
+    assert_eq!(one, all);
+}

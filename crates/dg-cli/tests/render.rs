@@ -141,3 +141,79 @@ fn bad_values_files_are_input_errors() {
         &["x.png"],
     );
 }
+
+#[test]
+fn view_range_colour_map_and_up_options_are_honoured() {
+    let dir = tempfile::tempdir().unwrap();
+    let (p, f) = grid(4);
+    let mesh = write_obj(dir.path(), "grid.obj", &p, &f);
+    let values = write_text(
+        dir.path(),
+        "v.txt",
+        &p.iter()
+            .map(|v| format!("{}\n", v[0] - 0.5))
+            .collect::<String>(),
+    );
+    let a = dir.path().join("a.png");
+    let b = dir.path().join("b.png");
+    ok(&dg(&[
+        "render",
+        s(&mesh),
+        "--values",
+        s(&values),
+        "--view",
+        "-30,10",
+        "--up",
+        "y",
+        "--colormap",
+        "diverging",
+        "--range",
+        "-1,1",
+        "--size",
+        "200x100",
+        "-o",
+        s(&a),
+    ]));
+    ok(&dg(&[
+        "render",
+        s(&mesh),
+        "--values",
+        s(&values),
+        "--view",
+        "-30,10",
+        "--up",
+        "y",
+        "--colormap",
+        "sequential",
+        "--range",
+        "-1,1",
+        "--size",
+        "200x100",
+        "-o",
+        s(&b),
+    ]));
+    let (wa, ha, pa) = decode(&a);
+    let (wb, hb, pb) = decode(&b);
+    assert_eq!((wa, ha, wb, hb), (200, 100, 200, 100));
+    assert_ne!(pa, pb, "the colour map changes the picture");
+    // Deterministic: the same command gives the same bytes.
+    ok(&dg(&[
+        "render",
+        s(&mesh),
+        "--values",
+        s(&values),
+        "--view",
+        "-30,10",
+        "--up",
+        "y",
+        "--colormap",
+        "diverging",
+        "--range",
+        "-1,1",
+        "--size",
+        "200x100",
+        "-o",
+        s(&b),
+    ]));
+    assert_eq!(decode(&b).2, pa);
+}

@@ -17,7 +17,8 @@ pub struct Cli {
     #[arg(long, global = true)]
     pub quiet: bool,
     /// Number of worker threads (default: all cores).
-    #[arg(long, global = true, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+    #[arg(long, global = true, value_name = "N",
+          value_parser = clap::value_parser!(u16).range(1..=1024))]
     pub threads: Option<u16>,
     /// The command.
     #[command(subcommand)]
@@ -248,9 +249,10 @@ pub struct RenderArgs {
     /// Draw these vertex values (one per line).
     #[arg(long, value_name = "FILE")]
     pub values: Option<PathBuf>,
-    /// Number of isolines (evenly spaced levels).
-    #[arg(long, value_name = "N", default_value_t = 0)]
-    pub isolines: usize,
+    /// Number of isolines (evenly spaced levels, at most 1000).
+    #[arg(long, value_name = "N", default_value_t = 0,
+          value_parser = clap::value_parser!(u16).range(0..=1000))]
+    pub isolines: u16,
     /// Glyphs on top: metric crosses or gradient arrows.
     #[arg(long, value_enum)]
     pub glyphs: Option<GlyphKind>,
@@ -340,6 +342,8 @@ mod tests {
             "dg render m.obj --quantity curvature -o a.png",
             "dg render m.obj --values f --view 30 -o a.png",
             "dg --threads 0 info m.obj",
+            "dg --threads 5000 info m.obj",
+            "dg render m.obj --values f --isolines 1001 -o a.png",
             "dg curvature m.obj --method cubic",
         ] {
             let args: Vec<&str> = line.split_whitespace().collect();

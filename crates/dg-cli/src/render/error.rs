@@ -7,8 +7,11 @@ use std::path::PathBuf;
 #[non_exhaustive]
 pub enum RenderError {
     /// The image size is zero or too large (more than [`MAX_IMAGE_SIDE`](super::MAX_IMAGE_SIDE)
-    /// pixels on a side). Choose a size such as 1024×768.
-    #[error("image size {width}x{height} is not supported (each side must be 1..={max})")]
+    /// pixels on a side or [`MAX_PIXELS`](super::MAX_PIXELS) in all). Choose a size such as
+    /// 1024×768.
+    #[error(
+        "image size {width}x{height} is not supported (each side 1..={max}, at most {max_pixels} pixels)"
+    )]
     BadImageSize {
         /// Requested width in pixels.
         width: u32,
@@ -16,6 +19,16 @@ pub enum RenderError {
         height: u32,
         /// Largest supported side.
         max: u32,
+        /// Largest supported pixel count.
+        max_pixels: u64,
+    },
+    /// More isolines were requested than [`MAX_ISOLINES`](super::MAX_ISOLINES).
+    #[error("{requested} isolines requested, at most {max} are supported")]
+    TooManyIsolines {
+        /// Requested count.
+        requested: usize,
+        /// Largest supported count.
+        max: usize,
     },
     /// The scene has no triangle to draw.
     #[error("the mesh has no triangles to draw")]

@@ -36,7 +36,11 @@ use colormap::{decode_srgb, encode_srgb};
 use raster::{DepthTest, Frame, LineLayer, NO_FACE, ScreenPoint};
 
 /// Largest supported image side in pixels.
-pub const MAX_IMAGE_SIDE: u32 = 16384;
+pub const MAX_IMAGE_SIDE: u32 = 8192;
+/// Largest supported number of pixels (4096 × 4096): the buffers take about 27 bytes a pixel.
+pub const MAX_PIXELS: u64 = 1 << 24;
+/// Largest supported number of isolines.
+pub const MAX_ISOLINES: usize = 1000;
 
 /// Scalar values to colour the surface with.
 #[derive(Clone, Copy, Debug, Default)]
@@ -234,11 +238,23 @@ fn choose_mapping(values: &[f64], options: &RenderOptions) -> Result<Mapping, Re
 
 fn validate(scene: &Scene, options: &RenderOptions) -> Result<(), RenderError> {
     let (w, h) = (options.width, options.height);
-    if w == 0 || h == 0 || w > MAX_IMAGE_SIDE || h > MAX_IMAGE_SIDE {
+    if w == 0
+        || h == 0
+        || w > MAX_IMAGE_SIDE
+        || h > MAX_IMAGE_SIDE
+        || u64::from(w) * u64::from(h) > MAX_PIXELS
+    {
         return Err(RenderError::BadImageSize {
             width: w,
             height: h,
             max: MAX_IMAGE_SIDE,
+            max_pixels: MAX_PIXELS,
+        });
+    }
+    if options.isolines > MAX_ISOLINES {
+        return Err(RenderError::TooManyIsolines {
+            requested: options.isolines,
+            max: MAX_ISOLINES,
         });
     }
     if scene.triangles.is_empty() {
@@ -476,8 +492,19 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Rendering, Rende
             let pts = tri.map(|v| scene.positions[v as usize]);
             let vmin = vals.iter().copied().fold(f64::INFINITY, f64::min);
             let vmax = vals.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-            for &level in &isoline_levels {
-                if level < vmin || level > vmax || vmin == vmax {
+            if vmin == vmax {
+                continue;
+            }
+            // Only the levels inside [vmin, vmax]: k with lo + k·step in range, 1 <= k <= n.
+            let step = (m.hi - m.lo) / (n + 1) as f64;
+            let k_lo = ((vmin - m.lo) / step).ceil().max(1.0);
+            let k_hi = ((vmax - m.lo) / step).floor().min(n as f64);
+            if k_lo > k_hi {
+                continue;
+            }
+            for k in (k_lo as usize)..=(k_hi as usize) {
+                let level = isoline_levels[k - 1];
+                if level < vmin || level > vmax {
                     continue;
                 }
                 let mut ends = Vec::with_capacity(2);

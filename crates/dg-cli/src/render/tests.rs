@@ -511,7 +511,7 @@ fn invalid_scenes_are_reported() {
         ),
         Err(RenderError::NonFiniteGlyph { glyph: 0 })
     ));
-    for (w, h) in [(0, 10), (10, 0), (MAX_IMAGE_SIDE + 1, 10)] {
+    for (w, h) in [(0, 10), (10, 0), (MAX_IMAGE_SIDE + 1, 10), (8000, 8000)] {
         let opts = RenderOptions {
             width: w,
             height: h,
@@ -522,6 +522,14 @@ fn invalid_scenes_are_reported() {
             Err(RenderError::BadImageSize { .. })
         ));
     }
+    let opts = RenderOptions {
+        isolines: MAX_ISOLINES + 1,
+        ..flat_options()
+    };
+    assert!(matches!(
+        render(&base, &opts),
+        Err(RenderError::TooManyIsolines { .. })
+    ));
     let values = [0.0; 4];
     let opts = RenderOptions {
         range: Some((1.0, 1.0)),

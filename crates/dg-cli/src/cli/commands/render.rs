@@ -75,7 +75,7 @@ pub fn run(args: &RenderArgs, globals: Globals) -> Result<()> {
             ColourMapArg::Diverging => ColourMapChoice::Diverging,
         },
         range: args.range,
-        isolines: args.isolines,
+        isolines: usize::from(args.isolines),
         shading: true,
         colour_bar: true,
         title,
