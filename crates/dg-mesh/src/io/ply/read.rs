@@ -775,4 +775,28 @@ mod tests {
         assert_eq!(m.positions[0].x, f64::from(0.1f32));
         assert_eq!(m.positions[0].y, 0.1);
     }
+
+    #[test]
+    fn faces_may_come_before_vertices() {
+        let text = "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\n\
+                    element vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n\
+                    3 0 1 2\n0 0 0\n1 0 0\n0 1 0\n";
+        let m = parse::<f64>(text.as_bytes(), "t.ply").unwrap();
+        assert_eq!(m.faces, vec![[0, 1, 2]]);
+        assert_eq!(m.positions.len(), 3);
+        let bad = text.replace("3 0 1 2", "3 0 1 3");
+        let err = parse::<f64>(bad.as_bytes(), "t.ply").unwrap_err();
+        assert!(
+            matches!(
+                err,
+                IoError::IndexOutOfRange {
+                    index: 3,
+                    n_vertices: 3,
+                    at: Location::Line(10),
+                    ..
+                }
+            ),
+            "{err}"
+        );
+    }
 }
