@@ -495,10 +495,11 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Rendering, Rende
             if vmin == vmax {
                 continue;
             }
-            // Only the levels inside [vmin, vmax]: k with lo + k·step in range, 1 <= k <= n.
+            // Only the levels near [vmin, vmax]: k with lo + k·step in range, 1 <= k <= n,
+            // widened by one on each side against rounding; the exact test is below.
             let step = (m.hi - m.lo) / (n + 1) as f64;
-            let k_lo = ((vmin - m.lo) / step).ceil().max(1.0);
-            let k_hi = ((vmax - m.lo) / step).floor().min(n as f64);
+            let k_lo = (((vmin - m.lo) / step).ceil() - 1.0).max(1.0);
+            let k_hi = (((vmax - m.lo) / step).floor() + 1.0).min(n as f64);
             if k_lo > k_hi {
                 continue;
             }

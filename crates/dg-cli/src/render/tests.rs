@@ -317,6 +317,33 @@ fn isolines_lie_on_the_level_sets() {
 }
 
 #[test]
+fn isolines_through_vertices_have_no_gaps() {
+    // Grid 4: the levels 0.25, 0.5, 0.75 of f = x run exactly along grid lines.
+    let (pos, tri) = grid(4, |_, _| 0.0);
+    let values: Vec<f64> = pos.iter().map(|p| p[0]).collect();
+    let scene = Scene {
+        positions: &pos,
+        triangles: &tri,
+        values: Values::PerVertex(&values),
+        glyphs: &[],
+    };
+    let options = RenderOptions {
+        isolines: 3,
+        ..flat_options()
+    };
+    let r = render(&scene, &options).unwrap();
+    let dark = |p: Rgb| p.iter().all(|&c| c < 80);
+    for level in [0.25, 0.5, 0.75] {
+        for k in 1..20 {
+            let y = k as f64 / 20.0;
+            let (px, py) = pixel_of(&r, [level, y, 0.0]);
+            let hit = (-1..=1).any(|dx: i64| dark(r.image.pixel((px as i64 + dx) as u32, py)));
+            assert!(hit, "gap in the isoline x = {level} at y = {y}");
+        }
+    }
+}
+
+#[test]
 fn arrows_and_crosses_are_drawn_where_they_are() {
     let (pos, tri) = grid(2, |_, _| 0.0);
     let glyphs = [
