@@ -3,7 +3,7 @@
 //! ```text
 //! cargo run --release -p dg-geodesic --example geodesic_obj -- mesh.obj 0 [reference.csv]
 //! ```
-//! With a reference CSV (`vertex,single,...`), prints the maximum absolute difference.
+//! `MESH` may also be `icosphere:LEVEL` (generated). With a reference CSV (`vertex,single,...`), prints the maximum absolute difference.
 
 use std::time::Instant;
 
@@ -16,9 +16,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         eprintln!("usage: geodesic_obj MESH.obj SOURCE_VERTEX [REFERENCE.csv] [REPEATS]");
         std::process::exit(2);
     }
-    let text = std::fs::read_to_string(&args[1])?;
     let mut positions = Vec::new();
     let mut faces = Vec::new();
+    let text = if let Some(level) = args[1].strip_prefix("icosphere:") {
+        let mesh = dg_mesh::generators::icosphere::<f64>(level.parse()?, 1.0)?;
+        positions = mesh.positions().to_vec();
+        faces = mesh.faces().to_vec();
+        String::new()
+    } else {
+        std::fs::read_to_string(&args[1])?
+    };
     for line in text.lines() {
         let mut it = line.split_whitespace();
         match it.next() {

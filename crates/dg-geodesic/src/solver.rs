@@ -74,13 +74,15 @@ pub struct GeodesicStats {
     pub windows_propagated: usize,
     /// Windows dropped by a pruning rule (endpoint walk, degenerate width, distance cap).
     pub windows_pruned: usize,
-    /// Largest number of windows waiting in the queue at one time.
+    /// Largest number of windows waiting in the queue at one time (the working memory is
+    /// about 56 bytes per window for `f64`, plus `O(V + F)`).
     pub peak_windows: usize,
     /// Pseudo-source emissions (sources, saddle and boundary vertices; re-emissions count).
     pub pseudo_sources: usize,
     /// Vertices popped from the priority queue (batches processed).
     pub vertex_pops: usize,
-    /// Windows stored on the edges at the end (memory: about 48 bytes each for `f64`).
+    /// Windows kept for [`GeodesicField::distance_at`] (0 without `keep_windows`; about 56
+    /// bytes each for `f64`).
     pub windows_stored: usize,
 }
 
@@ -93,6 +95,8 @@ pub(crate) struct Window<T> {
     pub sigma: T,
     pub he: u32,
     pub id: u32,
+    /// Next window of the same half-edge list in the arena (or [`NONE`]).
+    pub next: u32,
 }
 
 impl<T: Real> Window<T> {
@@ -475,13 +479,10 @@ fn trim_pair<T: Real>(
     }
     let tie = tol * lit::<T>(1e-2);
     // Cheap rejection: the cone maximum on an interval is at an end.
-    let new_hi = new.dist_at(lo).max(new.dist_at(hi));
-    let old_lo = lower_on(old, lo, hi);
-    let old_can_beat = old_lo < new_hi + tie;
-    let new_can_beat = old_pending && {
-        let old_hi = old.dist_at(lo).max(old.dist_at(hi));
-        lower_on(new, lo, hi) < old_hi - tol
-    };
+    let (n_lo, n_hi) = (new.dist_at(lo), new.dist_at(hi));
+    let (o_lo, o_hi) = (old.dist_at(lo), old.dist_at(hi));
+    let old_can_beat = lower_on(old, lo, hi) < n_lo.max(n_hi) + tie;
+    let new_can_beat = old_pending && lower_on(new, lo, hi) < o_lo.max(o_hi) - tol;
     if !old_can_beat && !new_can_beat {
         return (true, true);
     }
@@ -533,17 +534,19 @@ fn trim_pair<T: Real>(
     }
     let half = lit::<T>(0.5);
     let m = n - 1;
+    // diff = D_old - D_new (< 0: old shorter) at the break points: the ends are known, the
+    // roots are ties.
+    let mut at = [T::zero(); 4];
+    at[0] = o_lo - n_lo;
+    at[m] = o_hi - n_hi;
     // Sub-interval i = [p[i], p[i+1]]: who is shorter (at its midpoint, and not clearly
     // longer at its ends).
     let mut new_bad = [false; 3];
     let mut old_bad = [false; 3];
     for i in 0..m {
-        let (x0, x1) = (p[i], p[i + 1]);
-        let xm = (x0 + x1) * half;
-        let diff = |x: T| b.dist_at(x) - a.dist_at(x); // < 0: old shorter
-        let dm = diff(xm);
-        let d0 = diff(x0);
-        let d1 = diff(x1);
+        let xm = (p[i] + p[i + 1]) * half;
+        let dm = b.dist_at(xm) - a.dist_at(xm);
+        let (d0, d1) = (at[i], at[i + 1]);
         new_bad[i] = old_can_beat && dm < tie && d0 <= tol && d1 <= tol;
         old_bad[i] = new_can_beat && dm > tol && d0 >= -tol && d1 >= -tol;
     }
@@ -601,9 +604,12 @@ struct Run<'a, T> {
     max_distance: T,
     dist: Vec<T>,
     emitted: Vec<T>,
-    /// Windows of every half-edge; `done[h]` of them have been propagated.
-    edge_win: Vec<Vec<Window<T>>>,
-    done: Vec<u32>,
+    /// Pending windows: an arena with a free list and one linked list per half-edge.
+    arena: Vec<Window<T>>,
+    free: Vec<u32>,
+    head: Vec<u32>,
+    /// Propagated windows (only with `keep_windows`).
+    kept: Vec<Window<T>>,
     pkey: Vec<f64>,
     barrier: Vec<Barrier<T>>,
     heap: BinaryHeap<Entry>,
@@ -629,8 +635,10 @@ impl<'a, T: Real> Run<'a, T> {
             max_distance: options.max_distance.unwrap_or(inf),
             dist: vec![inf; nv],
             emitted: vec![inf; nv],
-            edge_win: vec![Vec::new(); nh],
-            done: vec![0; nh],
+            arena: Vec::new(),
+            free: Vec::new(),
+            head: vec![NONE; nh],
+            kept: Vec::new(),
             pkey: vec![f64::INFINITY; nv],
             barrier: vec![
                 Barrier {
@@ -740,6 +748,7 @@ impl<'a, T: Real> Run<'a, T> {
                 sigma,
                 he: t,
                 id: 0,
+                next: NONE,
             };
             self.add_window(w);
         }
@@ -803,6 +812,7 @@ impl<'a, T: Real> Run<'a, T> {
                     sigma: T::zero(),
                     he: t,
                     id: 0,
+                    next: NONE,
                 };
                 self.add_window(w);
             } else if recurse {
@@ -827,40 +837,47 @@ impl<'a, T: Real> Run<'a, T> {
     #[inline]
     fn trim(&self, w: &mut Window<T>) -> bool {
         let conn = self.conn;
-        let h = w.he;
-        let l = conn.he[h as usize].len;
+        let e = &conn.he[w.he as usize];
+        let l = e.len;
         let tol = self.tol * l;
-        let dp = self.dist[conn.start(h) as usize];
-        let dq = self.dist[conn.end(h) as usize];
-        if dp.is_finite() {
-            // P beats x iff dp + x < D(x); D(x) - x is non-increasing.
-            if dp + w.b1 < w.dist_at(w.b1) - tol {
-                return false;
-            }
-            if dp + w.b0 < w.dist_at(w.b0) - tol {
-                let c = dp - w.sigma;
-                let den = (c + w.sx) * lit::<T>(2.0);
-                if den.abs() > T::zero() {
-                    let x = (w.sx * w.sx + w.sy * w.sy - c * c) / den;
-                    if x.is_finite() {
-                        w.b0 = x.max(w.b0).min(w.b1);
+        let dp = self.dist[e.start as usize];
+        let dq = self.dist[e.end as usize];
+        // P beats x iff dp + x < D(x), and D(x) - x is non-increasing: P's advantage is
+        // smallest at b1. Q beats x iff dq + (L - x) < D(x), D(x) + x is non-decreasing:
+        // Q's advantage is smallest at b0. (Comparisons with an infinite d are false.)
+        let d1 = w.dist_at(w.b1);
+        if dp + w.b1 < d1 - tol {
+            return false;
+        }
+        let d0 = w.dist_at(w.b0);
+        if dq + (l - w.b0) < d0 - tol {
+            return false;
+        }
+        let two = lit::<T>(2.0);
+        if dp + w.b0 < d0 - tol {
+            let c = dp - w.sigma;
+            let den = (c + w.sx) * two;
+            if den.abs() > T::zero() {
+                let x = (w.sx * w.sx + w.sy * w.sy - c * c) / den;
+                if x.is_finite() {
+                    w.b0 = x.max(w.b0).min(w.b1);
+                    // D(b0) = dp + b0 at the new end.
+                    if dq + (l - w.b0) < dp + w.b0 - tol {
+                        return false;
                     }
                 }
             }
         }
-        if dq.is_finite() {
-            // Q beats x iff dq + (L - x) < D(x); D(x) + x is non-decreasing.
-            if dq + (l - w.b0) < w.dist_at(w.b0) - tol {
-                return false;
-            }
-            if dq + (l - w.b1) < w.dist_at(w.b1) - tol {
-                let c = dq - w.sigma;
-                let sxm = l - w.sx;
-                let den = (c + sxm) * lit::<T>(2.0);
-                if den.abs() > T::zero() {
-                    let y = (sxm * sxm + w.sy * w.sy - c * c) / den;
-                    if y.is_finite() {
-                        w.b1 = (l - y).max(w.b0).min(w.b1);
+        if dq + (l - w.b1) < d1 - tol {
+            let c = dq - w.sigma;
+            let sxm = l - w.sx;
+            let den = (c + sxm) * two;
+            if den.abs() > T::zero() {
+                let y = (sxm * sxm + w.sy * w.sy - c * c) / den;
+                if y.is_finite() {
+                    w.b1 = (l - y).max(w.b0).min(w.b1);
+                    if dp + w.b1 < dq + (l - w.b1) - tol {
+                        return false;
                     }
                 }
             }
@@ -892,34 +909,55 @@ impl<'a, T: Real> Run<'a, T> {
             self.stats.windows_pruned += 1;
             return;
         }
-        // Pairwise checks against the windows already on this half-edge.
+        // Pairwise checks against the windows waiting on this half-edge.
         let hu = h as usize;
-        let done = self.done[hu] as usize;
-        let list = &mut self.edge_win[hu];
         let min_width = tol * lit::<T>(1e-3);
-        for (k, o) in list.iter_mut().enumerate() {
-            if o.b1 < w.b0 || o.b0 > w.b1 {
-                continue;
+        let mut prev = NONE;
+        let mut k = self.head[hu];
+        while k != NONE {
+            let o = &mut self.arena[k as usize];
+            let next = o.next;
+            // Windows that merely touch (e.g. siblings split at a vertex) are left alone.
+            if o.b1 > w.b0 + tol && o.b0 < w.b1 - tol {
+                let (new_alive, old_alive) = trim_pair(&mut w, o, true, tol);
+                if !old_alive || o.b1 - o.b0 <= min_width {
+                    // Unlink and free the old window.
+                    if prev == NONE {
+                        self.head[hu] = next;
+                    } else {
+                        self.arena[prev as usize].next = next;
+                    }
+                    self.free.push(k);
+                    self.alive -= 1;
+                    self.stats.windows_pruned += 1;
+                    k = next;
+                    if !new_alive || w.b1 - w.b0 <= min_width {
+                        self.stats.windows_pruned += 1;
+                        return;
+                    }
+                    continue;
+                }
+                if !new_alive || w.b1 - w.b0 <= min_width {
+                    self.stats.windows_pruned += 1;
+                    return;
+                }
             }
-            let pending = k >= done;
-            let (new_alive, old_alive) = trim_pair(&mut w, o, pending, tol);
-            if pending && (!old_alive || o.b1 - o.b0 <= min_width) {
-                o.b1 = -self.inf;
-                o.b0 = self.inf;
-                self.alive -= 1;
-                self.stats.windows_pruned += 1;
-            }
-            if !new_alive || w.b1 - w.b0 <= min_width {
-                self.stats.windows_pruned += 1;
-                return;
-            }
+            prev = k;
+            k = next;
         }
-        let list = &mut self.edge_win[hu];
         w.id = self.next_id;
         self.next_id = self.next_id.wrapping_add(1);
+        w.next = self.head[hu];
+        let slot = if let Some(slot) = self.free.pop() {
+            self.arena[slot as usize] = w;
+            slot
+        } else {
+            self.arena.push(w);
+            (self.arena.len() - 1) as u32
+        };
+        self.head[hu] = slot;
         let c = conn.opposite(h);
         let key = to_f64(dmin);
-        list.push(w);
         self.alive += 1;
         self.stats.peak_windows = self.stats.peak_windows.max(self.alive);
         if key < self.pkey[c as usize] {
@@ -938,25 +976,25 @@ impl<'a, T: Real> Run<'a, T> {
         self.stats.vertex_pops += 1;
         let mut scratch = std::mem::take(&mut self.scratch);
         scratch.clear();
-        // Pass 1: retrim, distance to c, best ray per half-edge.
+        // Pass 1: take the lists, retrim, distance to c, best ray per half-edge.
         for &corner in conn.corners(c as usize) {
             let h = (3 * (corner / 3) + (corner + 1) % 3) as usize;
+            let mut k = self.head[h];
+            if k == NONE {
+                continue;
+            }
+            self.head[h] = NONE;
             let e = conn.he[h];
             let tol = self.tol * e.len;
-            for k in self.done[h] as usize..self.edge_win[h].len() {
-                let mut w = self.edge_win[h][k];
-                if w.b1 < w.b0 {
-                    continue;
-                }
+            while k != NONE {
+                let mut w = self.arena[k as usize];
+                self.free.push(k);
+                k = w.next;
                 if !self.trim(&mut w) {
-                    w.b1 = -self.inf;
-                    w.b0 = self.inf;
-                    self.edge_win[h][k] = w;
                     self.alive -= 1;
                     self.stats.windows_pruned += 1;
                     continue;
                 }
-                self.edge_win[h][k] = w;
                 let den = e.cy - w.sy;
                 let xc = if den > T::zero() {
                     w.sx + (e.cx - w.sx) * (-w.sy) / den
@@ -988,13 +1026,8 @@ impl<'a, T: Real> Run<'a, T> {
                 None
             };
             self.propagate(&w, c, xc, clip);
-        }
-        for &corner in conn.corners(c as usize) {
-            let h = (3 * (corner / 3) + (corner + 1) % 3) as usize;
-            let list = &mut self.edge_win[h];
-            if self.done[h] as usize != list.len() {
-                list.retain(|w| w.b1 >= w.b0);
-                self.done[h] = list.len() as u32;
+            if self.keep {
+                self.kept.push(w);
             }
         }
         self.scratch = scratch;
@@ -1045,6 +1078,7 @@ impl<'a, T: Real> Run<'a, T> {
                     sigma: w.sigma,
                     he: conn.he[prev as usize].twin,
                     id: 0,
+                    next: NONE,
                 };
                 self.child(child, a, c, lac);
             }
@@ -1086,6 +1120,7 @@ impl<'a, T: Real> Run<'a, T> {
                     sigma: w.sigma,
                     he: conn.he[next as usize].twin,
                     id: 0,
+                    next: NONE,
                 };
                 self.child(child, c, b, lbc);
             }
@@ -1130,19 +1165,22 @@ impl<'a, T: Real> Run<'a, T> {
                 *d = inf;
             }
         }
-        let mut stored = 0usize;
-        for list in &self.edge_win {
-            stored += list.iter().filter(|w| w.b1 >= w.b0).count();
-        }
-        self.stats.windows_stored = stored;
+        self.stats.windows_stored = self.kept.len();
         let windows = if self.keep {
             let nh = self.conn.he.len();
-            let mut start = Vec::with_capacity(nh + 1);
-            let mut sorted = Vec::with_capacity(stored);
-            start.push(0u32);
-            for list in &self.edge_win {
-                sorted.extend(list.iter().filter(|w| w.b1 >= w.b0).copied());
-                start.push(sorted.len() as u32);
+            let mut start = vec![0u32; nh + 1];
+            for w in &self.kept {
+                start[w.he as usize + 1] += 1;
+            }
+            for i in 0..nh {
+                start[i + 1] += start[i];
+            }
+            let mut fill = start.clone();
+            let mut sorted = self.kept.clone();
+            for w in &self.kept {
+                let k = &mut fill[w.he as usize];
+                sorted[*k as usize] = *w;
+                *k += 1;
             }
             Some(KeptWindows {
                 conn: self.conn.clone(),
