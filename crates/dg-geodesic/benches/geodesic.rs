@@ -1,0 +1,76 @@
+//! Exact geodesic distance benchmarks: single source to every vertex.
+//!
+//! `geodesic/icosphere/<V>` on generated unit icospheres (levels 7 and 8: 163842 and 655362
+//! vertices; level 8 takes about a minute per solve) and `geodesic/bunny_70k/35342` on the
+//! shared Stanford bunny (source: vertex 4870, the top of the head) when the shared data is
+//! present. Solver construction (`geodesic_build/...`) is timed separately.
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use dg_core::Vector3;
+use dg_geodesic::{GeodesicSolver, GeodesicSource};
+use dg_mesh::{TriMesh, VertexId};
+
+fn read_obj(path: &std::path::Path) -> Option<TriMesh<f64>> {
+    let text = std::fs::read_to_string(path).ok()?;
+    let mut v = Vec::new();
+    let mut f = Vec::new();
+    for line in text.lines() {
+        let mut it = line.split_whitespace();
+        match it.next() {
+            Some("v") => {
+                let c: Vec<f64> = it.take(3).filter_map(|s| s.parse().ok()).collect();
+                v.push(Vector3::new(c[0], c[1], c[2]));
+            }
+            Some("f") => {
+                let c: Vec<u32> = it
+                    .take(3)
+                    .filter_map(|s| s.split('/').next()?.parse::<u32>().ok())
+                    .collect();
+                f.push([c[0] - 1, c[1] - 1, c[2] - 1]);
+            }
+            _ => {}
+        }
+    }
+    TriMesh::try_new(v, f).ok()
+}
+
+fn bench_mesh(c: &mut Criterion, name: &str, mesh: &TriMesh<f64>, source: u32, samples: usize) {
+    let id = format!("{name}/{}", mesh.n_vertices());
+    let mut build = c.benchmark_group("geodesic_build");
+    build.sample_size(10);
+    build.bench_function(&id, |b| {
+        b.iter(|| black_box(GeodesicSolver::new(black_box(mesh))))
+    });
+    build.finish();
+    let solver = GeodesicSolver::new(mesh);
+    let sources = [GeodesicSource::Vertex(VertexId(source))];
+    let mut group = c.benchmark_group("geodesic");
+    group.sample_size(samples);
+    group.warm_up_time(Duration::from_millis(100));
+    group.measurement_time(Duration::from_secs(1));
+    group.bench_function(&id, |b| {
+        b.iter(|| black_box(solver.distances(black_box(&sources)).expect("solve")))
+    });
+    group.finish();
+}
+
+fn geodesic(c: &mut Criterion) {
+    let data = std::path::PathBuf::from(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../../shared/data/meshes/bunny_70k.obj"
+    ));
+    match read_obj(&data) {
+        Some(bunny) => bench_mesh(c, "bunny_70k", &bunny, 4870, 10),
+        None => println!("skipping geodesic/bunny_70k: {} not found", data.display()),
+    }
+    for level in [7, 8] {
+        let mesh = dg_mesh::generators::icosphere::<f64>(level, 1.0).expect("icosphere");
+        bench_mesh(c, "icosphere", &mesh, 0, 10);
+    }
+}
+
+criterion_group!(benches, geodesic);
+criterion_main!(benches);
