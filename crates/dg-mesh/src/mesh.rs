@@ -85,11 +85,17 @@ impl MeshReport {
                 }
             })
             .collect();
+        let flagged: Vec<(u8, FaceId)> = quality
+            .par_iter()
+            .enumerate()
+            .filter(|(_, q)| q.0 != 0)
+            .map(|(f, q)| (q.0, FaceId(f as u32)))
+            .collect();
         let pick = |code: u8| -> Vec<FaceId> {
-            (0..faces.len())
-                .into_par_iter()
-                .filter(|&f| quality[f].0 == code)
-                .map(|f| FaceId(f as u32))
+            flagged
+                .iter()
+                .filter(|q| q.0 == code)
+                .map(|q| q.1)
                 .collect()
         };
         let min_sin = quality
@@ -110,12 +116,11 @@ impl MeshReport {
         let duplicate_faces = (0..faces.len() as u32)
             .into_par_iter()
             .filter_map(|f| {
-                let g = topo.face_neighbours(FaceId(f))[0]?;
-                let mut a = faces[f as usize];
-                let mut b = faces[g.index()];
-                a.sort_unstable();
-                b.sort_unstable();
-                (f < g.0 && a == b).then_some([FaceId(f), g])
+                // Across edge 0 (v0 v1) of f lies g; g has the same vertices iff its corner
+                // opposite that edge is v2 of f.
+                let (g, kg) = topo.across_edge(FaceId(f), 0)?;
+                let opposite = faces[g.index()][(kg + 2) % 3];
+                (f < g.0 && opposite == faces[f as usize][2]).then_some([FaceId(f), g])
             })
             .collect();
         Self {

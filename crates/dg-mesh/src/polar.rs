@@ -359,13 +359,15 @@ fn compute_block<T: Real>(
     };
     SCRATCH.with(|cell| {
         let mut scratch = cell.borrow_mut();
+        let mut edges: Vec<Vector3<T>> = Vec::new();
+        let mut phi: Vec<T> = Vec::new();
         let mut placed: Vec<(u32, Vector2<T>)> = Vec::new();
         let mut candidates: Vec<FaceId> = Vec::new();
         let mut proposals: Vec<(u32, Vector2<T>, u32)> = Vec::new();
         for vi in first..end {
             let v = VertexId(vi as u32);
             let one_start = out.one.len();
-            let status = one_ring(mesh, v, &mut out);
+            let status = one_ring(mesh, v, &mut edges, &mut phi, &mut out);
             out.one_len.push((out.one.len() - one_start) as u32);
             out.status.push(status);
             let two_start = out.two.len();
@@ -390,7 +392,13 @@ fn compute_block<T: Real>(
 
 /// Appends the 1-ring coordinates, star faces, Θ and σ of `v`; returns the status.
 /// (Positions are finite after validation, so every comparison below is ordered.)
-fn one_ring<T: Real>(mesh: &TriMesh<T>, v: VertexId, out: &mut BlockOut<T>) -> PolarStatus {
+fn one_ring<T: Real>(
+    mesh: &TriMesh<T>,
+    v: VertexId,
+    edges: &mut Vec<Vector3<T>>,
+    phi: &mut Vec<T>,
+    out: &mut BlockOut<T>,
+) -> PolarStatus {
     let topo = mesh.topology();
     let fan = topo.vertex_fan(v);
     let faces = topo.vertex_faces(v);
@@ -411,11 +419,11 @@ fn one_ring<T: Real>(mesh: &TriMesh<T>, v: VertexId, out: &mut BlockOut<T>) -> P
     let boundary = topo.is_boundary_vertex(v);
     let h = faces.len();
     let mut degenerate = false;
-    let mut phi = Vec::with_capacity(h);
+    edges.clear();
+    edges.extend(fan.iter().map(|&w| mesh.position(w) - x));
+    phi.clear();
     for m in 0..h {
-        let a = mesh.position(fan[m]) - x;
-        let b = mesh.position(fan[(m + 1) % fan.len()]) - x;
-        let p = corner_angle(&a, &b);
+        let p = corner_angle(&edges[m], &edges[(m + 1) % fan.len()]);
         degenerate |= p <= T::zero();
         phi.push(p);
     }
@@ -429,10 +437,10 @@ fn one_ring<T: Real>(mesh: &TriMesh<T>, v: VertexId, out: &mut BlockOut<T>) -> P
     degenerate |= phi.iter().any(|&p| sigma * p >= T::pi());
     let mut theta = T::zero();
     for (m, &w) in fan.iter().enumerate() {
-        let r = (mesh.position(w) - x).norm();
+        let r = edges[m].norm();
         degenerate |= r <= T::zero();
-        out.one
-            .push((w, Vector2::new(r * theta.cos(), r * theta.sin())));
+        let (sin, cos) = theta.sin_cos();
+        out.one.push((w, Vector2::new(r * cos, r * sin)));
         if m < h {
             theta += sigma * phi[m];
         }

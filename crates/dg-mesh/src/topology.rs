@@ -19,10 +19,6 @@ use rayon::prelude::*;
 
 /// Marks "no half-edge" (boundary) in the twin array.
 const NONE: u32 = u32::MAX;
-/// Temporary twin marker: the edge has more than two faces.
-const ERR_NON_MANIFOLD: u32 = u32::MAX - 1;
-/// Temporary twin marker: two faces traverse the edge in the same direction.
-const ERR_ORIENTATION: u32 = u32::MAX - 2;
 /// Largest number of faces accepted (the half-edge ids `3f + k` must stay below the markers).
 pub(crate) const MAX_FACES: usize = (u32::MAX as usize - 3) / 3;
 /// Largest number of vertices accepted.
@@ -127,66 +123,102 @@ impl Topology {
         let dest = |h: u32| origin(next_he(h));
 
         // 1. Bucket half-edges by origin (counting sort; buckets stay sorted by half-edge id).
-        let mut out_offsets = vec![0u32; n_vertices + 1];
+        //    Slot `i` of vertex `a`'s bucket holds `[h, b, c]`: its outgoing half-edge `h = a→b`,
+        //    its destination `b`, and `c`, the origin of `prev(a→b) = c→a`: every
+        //    vertex sees its outgoing *and* incoming half-edges in its own bucket, so the twin
+        //    search and the fan walk below touch no other vertex's data.
+        let mut offsets = vec![0u32; n_vertices + 1];
         for f in faces {
             for &v in f {
-                out_offsets[v as usize + 1] += 1;
+                offsets[v as usize + 1] += 1;
             }
         }
         for v in 0..n_vertices {
-            out_offsets[v + 1] += out_offsets[v];
+            offsets[v + 1] += offsets[v];
         }
-        let mut cursor: Vec<u32> = out_offsets[..n_vertices].to_vec();
-        let mut out_he = vec![0u32; nh];
-        let mut out_dest = vec![0u32; nh];
+        let mut cursor: Vec<u32> = offsets[..n_vertices].to_vec();
+        let mut bucket = vec![[0u32; 3]; nh];
+        let mut he_slot = vec![0u32; nh];
         for (f, tri) in faces.iter().enumerate() {
             for k in 0..3 {
                 let v = tri[k] as usize;
-                let slot = cursor[v] as usize;
+                let slot = cursor[v];
                 cursor[v] += 1;
-                out_he[slot] = (3 * f + k) as u32;
-                out_dest[slot] = tri[(k + 1) % 3];
+                let h = 3 * f + k;
+                bucket[slot as usize] = [h as u32, tri[(k + 1) % 3], tri[(k + 2) % 3]];
+                he_slot[h] = slot;
             }
         }
         drop(cursor);
-        let out_range =
-            |v: u32| out_offsets[v as usize] as usize..out_offsets[v as usize + 1] as usize;
+        let range = |v: usize| offsets[v] as usize..offsets[v + 1] as usize;
 
-        // 2. Twins, with duplicate counting.
-        let twin: Vec<u32> = (0..nh as u32)
-            .into_par_iter()
-            .map(|h| {
-                let (a, b) = (origin(h), dest(h));
-                let n_ab = out_range(a).filter(|&i| out_dest[i] == b).count();
-                let mut n_ba = 0;
-                let mut t = NONE;
-                for i in out_range(b) {
-                    if out_dest[i] == a {
-                        n_ba += 1;
-                        t = out_he[i];
+        // 2. Twins (in slot order) and boundary flags, per vertex, in parallel blocks. For
+        //    `a→b` in slot `i`: `n_ab` outgoing half-edges of `a` go to `b`, `n_ba` incoming
+        //    ones come from `b`; more than two in all is a non-manifold edge, two in the same
+        //    direction a flipped face.
+        let mut slot_twin = vec![NONE; nh];
+        let mut boundary = vec![false; n_vertices];
+        let first_error = {
+            let mut blocks = Vec::with_capacity(n_vertices / VERTEX_BLOCK + 1);
+            let (mut twin_rest, mut flag_rest) = (&mut slot_twin[..], &mut boundary[..]);
+            let mut first = 0;
+            while first < n_vertices {
+                let end = (first + VERTEX_BLOCK).min(n_vertices);
+                let n_slots = (offsets[end] - offsets[first]) as usize;
+                let (bt, rt) = std::mem::take(&mut twin_rest).split_at_mut(n_slots);
+                let (bf, rf) = std::mem::take(&mut flag_rest).split_at_mut(end - first);
+                twin_rest = rt;
+                flag_rest = rf;
+                blocks.push((first, end, bt, bf));
+                first = end;
+            }
+            blocks
+                .into_par_iter()
+                .map(|(first, end, twins, flags)| {
+                    let base = offsets[first] as usize;
+                    let mut error: Option<u32> = None;
+                    for a in first..end {
+                        let r = range(a);
+                        for i in r.clone() {
+                            let b = bucket[i][1];
+                            let n_ab = bucket[r.clone()].iter().filter(|e| e[1] == b).count();
+                            let mut n_ba = 0;
+                            let mut twin = NONE;
+                            for j in r.clone() {
+                                if bucket[j][2] == b {
+                                    n_ba += 1;
+                                    twin = prev_he(bucket[j][0]);
+                                }
+                            }
+                            if n_ab + n_ba > 2 || n_ab > 1 {
+                                error = Some(error.map_or(bucket[i][0], |e| e.min(bucket[i][0])));
+                            } else if twin == NONE {
+                                flags[a - first] = true;
+                            }
+                            twins[i - base] = twin;
+                        }
                     }
-                }
-                if n_ab + n_ba > 2 {
-                    ERR_NON_MANIFOLD
-                } else if n_ab > 1 {
-                    ERR_ORIENTATION
-                } else {
-                    t
-                }
-            })
-            .collect();
-        if let Some(h) = twin
-            .par_iter()
-            .position_first(|&t| t == ERR_NON_MANIFOLD || t == ERR_ORIENTATION)
-        {
-            let h = h as u32;
+                    error
+                })
+                .reduce(
+                    || None,
+                    |x, y| match (x, y) {
+                        (Some(x), Some(y)) => Some(x.min(y)),
+                        (x, None) => x,
+                        (None, y) => y,
+                    },
+                )
+        };
+        if let Some(h) = first_error {
             let (a, b) = (origin(h), dest(h));
-            let same: Vec<u32> = out_range(a)
-                .filter(|&i| out_dest[i] == b)
-                .map(|i| out_he[i])
+            let r = range(a as usize);
+            let same: Vec<u32> = r
+                .clone()
+                .filter(|&i| bucket[i][1] == b)
+                .map(|i| bucket[i][0])
                 .collect();
-            let n_ba = out_range(b).filter(|&i| out_dest[i] == a).count();
-            return Err(if twin[h as usize] == ERR_NON_MANIFOLD {
+            let n_ba = r.filter(|&i| bucket[i][2] == b).count();
+            return Err(if same.len() + n_ba > 2 {
                 MeshError::NonManifoldEdge {
                     edge: [VertexId(a.min(b)), VertexId(a.max(b))],
                     n_faces: same.len() + n_ba,
@@ -200,19 +232,16 @@ impl Topology {
                 }
             });
         }
+        let twin: Vec<u32> = he_slot.par_iter().map(|&s| slot_twin[s as usize]).collect();
+        drop(he_slot);
 
-        // 3. Boundary flags and fan offsets.
-        let boundary: Vec<bool> = (0..n_vertices as u32)
-            .into_par_iter()
-            .map(|v| out_range(v).any(|i| twin[out_he[i] as usize] == NONE))
-            .collect();
+        // 3. Fan offsets, then walk the fans (locally, in slot space), each block of vertices
+        //    writing its own slices of the flat arrays.
         let mut fan_offsets = vec![0u32; n_vertices + 1];
         for v in 0..n_vertices {
-            let deg = out_offsets[v + 1] - out_offsets[v];
+            let deg = offsets[v + 1] - offsets[v];
             fan_offsets[v + 1] = fan_offsets[v] + deg + u32::from(boundary[v]);
         }
-
-        // 4. Walk the fans, each block of vertices into its own slices.
         let mut vertex_faces = vec![FaceId(0); nh];
         let mut fan = vec![VertexId(0); fan_offsets[n_vertices] as usize];
         let mut blocks = Vec::with_capacity(n_vertices / VERTEX_BLOCK + 1);
@@ -221,7 +250,7 @@ impl Topology {
             let mut first = 0;
             while first < n_vertices {
                 let end = (first + VERTEX_BLOCK).min(n_vertices);
-                let n_f = (out_offsets[end] - out_offsets[first]) as usize;
+                let n_f = (offsets[end] - offsets[first]) as usize;
                 let n_n = (fan_offsets[end] - fan_offsets[first]) as usize;
                 let (bf, rf) = std::mem::take(&mut faces_rest).split_at_mut(n_f);
                 let (bn, rn) = std::mem::take(&mut fan_rest).split_at_mut(n_n);
@@ -242,9 +271,11 @@ impl Topology {
                 let mut f_pos = 0usize;
                 let mut n_pos = 0usize;
                 for v in block.first..block.end {
-                    let outs = &out_he[out_range(v as u32)];
-                    let deg = outs.len();
-                    let n_fan = deg + usize::from(boundary[v]);
+                    let r = range(v);
+                    let entries = &bucket[r.clone()];
+                    let deg = r.len();
+                    let is_boundary = boundary[v];
+                    let n_fan = deg + usize::from(is_boundary);
                     let fs = &mut block.faces[f_pos..f_pos + deg];
                     let ns = &mut block.fan[n_pos..n_pos + n_fan];
                     f_pos += deg;
@@ -252,41 +283,39 @@ impl Topology {
                     if deg == 0 {
                         continue;
                     }
-                    let start = if boundary[v] {
-                        match outs.iter().copied().find(|&h| twin[h as usize] == NONE) {
-                            Some(h) => h,
-                            None => outs[0],
-                        }
+                    let start = if is_boundary {
+                        slot_twin[r.clone()]
+                            .iter()
+                            .position(|&t| t == NONE)
+                            .unwrap_or(0)
                     } else {
-                        outs[0]
+                        0
                     };
-                    let mut h = start;
+                    let mut i = start;
                     let mut count = 0;
                     let ok = loop {
-                        fs[count] = FaceId(h / 3);
-                        ns[count] = VertexId(dest(h));
+                        fs[count] = FaceId(entries[i][0] / 3);
+                        ns[count] = VertexId(entries[i][1]);
                         count += 1;
-                        let p = prev_he(h);
-                        let t = twin[p as usize];
-                        if t == NONE {
-                            if boundary[v] && count == deg {
-                                ns[count] = VertexId(origin(p));
-                                break true;
+                        // The next half-edge counter-clockwise is v→c, the twin of c→v.
+                        let c = entries[i][2];
+                        match entries.iter().position(|e| e[1] == c) {
+                            None => {
+                                if is_boundary && count == deg {
+                                    ns[count] = VertexId(c);
+                                    break true;
+                                }
+                                break false;
                             }
-                            break false;
+                            Some(j) if j == start => break !is_boundary && count == deg,
+                            Some(_) if count == deg => break false,
+                            Some(j) => i = j,
                         }
-                        if t == start {
-                            break !boundary[v] && count == deg;
-                        }
-                        if count == deg {
-                            break false;
-                        }
-                        h = t;
                     };
                     if !ok {
                         return Some(MeshError::NonManifoldVertex {
                             vertex: VertexId(v as u32),
-                            n_fans: count_fans(outs, &twin).max(2),
+                            n_fans: count_fans(entries).max(2),
                         });
                     }
                 }
@@ -297,51 +326,86 @@ impl Topology {
         if let Some(err) = walk_error {
             return Err(err);
         }
+        drop((bucket, slot_twin));
 
-        // 5. Edges: the first half-edge of each pair names the edge.
-        let mut he_edge = vec![0u32; nh];
-        let mut edge_he = Vec::with_capacity(nh / 2 + 1);
-        for h in 0..nh as u32 {
-            let t = twin[h as usize];
-            if t == NONE || h < t {
-                he_edge[h as usize] = edge_he.len() as u32;
-                edge_he.push(h);
-            }
-        }
-        for h in 0..nh {
+        // 4. Edges: the first half-edge of each pair names the edge; ids in half-edge order,
+        //    assigned per chunk after a prefix sum of the chunk counts.
+        const CHUNK: usize = 1 << 16;
+        let primary = |h: usize| {
             let t = twin[h];
-            if t != NONE && (t as usize) < h {
-                he_edge[h] = he_edge[t as usize];
+            t == NONE || (h as u32) < t
+        };
+        let chunk_counts: Vec<usize> = (0..nh.div_ceil(CHUNK))
+            .into_par_iter()
+            .map(|c| {
+                (c * CHUNK..((c + 1) * CHUNK).min(nh))
+                    .filter(|&h| primary(h))
+                    .count()
+            })
+            .collect();
+        let n_edges: usize = chunk_counts.iter().sum();
+        let mut edge_he = vec![0u32; n_edges];
+        let mut first_id = vec![NONE; nh];
+        {
+            let mut parts = Vec::with_capacity(chunk_counts.len());
+            let mut rest = &mut edge_he[..];
+            let mut base = 0usize;
+            for (c, (&count, ids)) in chunk_counts
+                .iter()
+                .zip(first_id.chunks_mut(CHUNK))
+                .enumerate()
+            {
+                let (part, r) = std::mem::take(&mut rest).split_at_mut(count);
+                rest = r;
+                parts.push((c, base, part, ids));
+                base += count;
             }
+            parts.into_par_iter().for_each(|(c, base, part, ids)| {
+                let mut k = 0;
+                for (off, id) in ids.iter_mut().enumerate() {
+                    let h = c * CHUNK + off;
+                    if primary(h) {
+                        *id = (base + k) as u32;
+                        part[k] = h as u32;
+                        k += 1;
+                    }
+                }
+            });
         }
+        let he_edge: Vec<u32> = (0..nh)
+            .into_par_iter()
+            .map(|h| {
+                if primary(h) {
+                    first_id[h]
+                } else {
+                    first_id[twin[h] as usize]
+                }
+            })
+            .collect();
+        drop(first_id);
         let edge_vertices: Vec<[VertexId; 2]> = edge_he
             .par_iter()
             .map(|&h| [VertexId(origin(h)), VertexId(dest(h))])
             .collect();
         let n_boundary_edges = twin.par_iter().filter(|&&t| t == NONE).count();
+        let out_offsets = offsets;
 
         // 6. Boundary loops, each starting at its smallest vertex, interior on the left.
         let mut boundary_loops = Vec::new();
         if n_boundary_edges > 0 {
             let mut visited = vec![false; n_vertices];
-            let boundary_out = |v: u32| {
-                out_range(v)
-                    .map(|i| out_he[i])
-                    .find(|&h| twin[h as usize] == NONE)
-            };
+            // The boundary edge leaving v is (v, fan[0]).
+            let boundary_next = |v: u32| fan[fan_offsets[v as usize] as usize].0;
             for s in 0..n_vertices {
                 if !boundary[s] || visited[s] {
                     continue;
                 }
                 let mut lp = Vec::new();
                 let mut v = s as u32;
-                while let Some(h) = boundary_out(v) {
-                    if visited[v as usize] {
-                        break;
-                    }
+                while boundary[v as usize] && !visited[v as usize] {
                     visited[v as usize] = true;
                     lp.push(VertexId(v));
-                    v = dest(h);
+                    v = boundary_next(v);
                 }
                 boundary_loops.push(lp);
             }
@@ -569,30 +633,30 @@ impl Topology {
     }
 }
 
-/// Counts the separate fans of faces around a vertex from its outgoing half-edges (slow path,
-/// only used to describe a non-manifold vertex).
-fn count_fans(outs: &[u32], twin: &[u32]) -> usize {
-    let mut visited = vec![false; outs.len()];
-    let slot = |h: u32| outs.iter().position(|&o| o == h);
-    let mut n_fans = 0;
-    let walk = |start_idx: usize, visited: &mut Vec<bool>| {
-        let mut i = start_idx;
+/// Counts the separate fans of faces around a vertex from its bucket (entries `[h, b, c]` as
+/// in the construction; slow path, only used to describe a non-manifold vertex).
+fn count_fans(entries: &[[u32; 3]]) -> usize {
+    let n = entries.len();
+    let mut visited = vec![false; n];
+    let walk = |start: usize, visited: &mut Vec<bool>| {
+        let mut i = start;
         loop {
             visited[i] = true;
-            let t = twin[prev_he(outs[i]) as usize];
-            match (t != NONE).then(|| slot(t)).flatten() {
+            match entries.iter().position(|e| e[1] == entries[i][2]) {
                 Some(j) if !visited[j] => i = j,
                 _ => break,
             }
         }
     };
-    for i in 0..outs.len() {
-        if !visited[i] && twin[outs[i] as usize] == NONE {
+    let mut n_fans = 0;
+    // Fans that start at a boundary half-edge (no incoming twin), then closed fans.
+    for i in 0..n {
+        if !visited[i] && !entries.iter().any(|e| e[2] == entries[i][1]) {
             n_fans += 1;
             walk(i, &mut visited);
         }
     }
-    for i in 0..outs.len() {
+    for i in 0..n {
         if !visited[i] {
             n_fans += 1;
             walk(i, &mut visited);

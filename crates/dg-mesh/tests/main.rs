@@ -1,8 +1,10 @@
 //! Integration tests of dg-mesh (one test binary; one module per topic).
 
 mod common;
+mod data;
 mod generators;
 mod io;
 mod polar;
+mod properties;
 mod topology;
 mod validation;

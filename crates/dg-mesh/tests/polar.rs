@@ -23,7 +23,7 @@ fn stencil<T: Real>(polar: &PolarCoordinates<T>, v: VertexId) -> Vec<(VertexId, 
 
 /// On a flat mesh every pairwise distance of the domain points equals the 3D distance, and
 /// the star wedges keep their orientation.
-fn assert_flat_isometry<T: Real>(mesh: &TriMesh<T>) {
+pub fn assert_flat_isometry<T: Real>(mesh: &TriMesh<T>) {
     assert_isometry(mesh, |a, b| {
         to_f64((mesh.position(a) - mesh.position(b)).norm())
     });
@@ -31,7 +31,7 @@ fn assert_flat_isometry<T: Real>(mesh: &TriMesh<T>) {
 
 /// Every pairwise distance of the domain points equals the intrinsic distance `dist` of a
 /// developable mesh, and the star wedges keep their orientation.
-fn assert_isometry<T: Real>(mesh: &TriMesh<T>, dist: impl Fn(VertexId, VertexId) -> f64) {
+pub fn assert_isometry<T: Real>(mesh: &TriMesh<T>, dist: impl Fn(VertexId, VertexId) -> f64) {
     let polar = PolarCoordinates::compute(mesh);
     let diameter = to_f64((mesh.bounding_box().1 - mesh.bounding_box().0).norm());
     let tol = round_off::<T>(diameter, 64.0);

@@ -1,0 +1,73 @@
+//! Topology construction and polar coordinates on icospheres of 327k and 1.3M faces,
+//! parallel (rayon default pool) and sequential (one-thread pool / sequential path).
+
+use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
+use dg_mesh::TriMesh;
+use dg_mesh::generators::{self, Jitter};
+use dg_mesh::polar::{PolarCoordinates, PolarOptions};
+use std::hint::black_box;
+use std::time::Duration;
+
+fn meshes() -> Vec<TriMesh<f64>> {
+    [7u32, 8]
+        .iter()
+        .map(|&level| generators::icosphere_with::<f64>(level, 1.0, &Jitter::new(0.3, 1)).unwrap())
+        .collect()
+}
+
+fn bench_topology(c: &mut Criterion) {
+    let meshes = meshes();
+    let single = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    let mut group = c.benchmark_group("topology");
+    group
+        .sample_size(10)
+        .measurement_time(Duration::from_secs(8));
+    for mesh in &meshes {
+        let n = mesh.n_faces();
+        let input = || (mesh.positions().to_vec(), mesh.faces().to_vec());
+        group.bench_function(BenchmarkId::new("icosphere/parallel", n), |b| {
+            b.iter_batched(
+                input,
+                |(p, f)| black_box(TriMesh::try_new(p, f).unwrap()),
+                BatchSize::LargeInput,
+            )
+        });
+        group.bench_function(BenchmarkId::new("icosphere/sequential", n), |b| {
+            b.iter_batched(
+                input,
+                |(p, f)| single.install(|| black_box(TriMesh::try_new(p, f).unwrap())),
+                BatchSize::LargeInput,
+            )
+        });
+    }
+    group.finish();
+}
+
+fn bench_polar(c: &mut Criterion) {
+    let meshes = meshes();
+    let mut group = c.benchmark_group("polar");
+    group
+        .sample_size(10)
+        .measurement_time(Duration::from_secs(8));
+    for mesh in &meshes {
+        let n = mesh.n_faces();
+        for (label, two_ring, parallel) in [
+            ("one_ring/parallel", false, true),
+            ("one_ring/sequential", false, false),
+            ("two_ring/parallel", true, true),
+            ("two_ring/sequential", true, false),
+        ] {
+            let options = PolarOptions { two_ring, parallel };
+            group.bench_function(BenchmarkId::new(format!("icosphere/{label}"), n), |b| {
+                b.iter(|| black_box(PolarCoordinates::compute_with(mesh, &options)))
+            });
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench_topology, bench_polar);
+criterion_main!(benches);

@@ -1,0 +1,134 @@
+//! The shared test meshes: topology agrees with `meshes.csv`, fans and polar coordinates
+//! satisfy their invariants, and the flat/developable meshes map isometrically.
+
+use crate::polar::{assert_flat_isometry, assert_isometry};
+use crate::topology::check_topology_invariants;
+use dg_core::to_f64;
+use dg_mesh::io::read_mesh;
+use dg_mesh::polar::{PolarCoordinates, PolarStatus};
+use dg_mesh::{TriMesh, VertexId};
+
+/// Rows of `meshes.csv` as (name, column → value) maps; `None` when the data is absent.
+fn mesh_table() -> Option<(
+    std::path::PathBuf,
+    Vec<std::collections::HashMap<String, String>>,
+)> {
+    let dir = crate::common::shared_data()?.join("meshes");
+    let Ok(csv) = std::fs::read_to_string(dir.join("meshes.csv")) else {
+        eprintln!("skipping: {} not found", dir.join("meshes.csv").display());
+        return None;
+    };
+    let mut lines = csv.lines();
+    let header: Vec<String> = lines.next()?.split(',').map(str::to_owned).collect();
+    let rows = lines
+        .map(|l| {
+            header
+                .iter()
+                .cloned()
+                .zip(l.split(',').map(str::to_owned))
+                .collect()
+        })
+        .collect();
+    Some((dir, rows))
+}
+
+fn load(dir: &std::path::Path, name: &str) -> TriMesh<f64> {
+    read_mesh::<f64>(dir.join(format!("{name}.obj")))
+        .unwrap_or_else(|e| panic!("{e}"))
+        .mesh
+}
+
+#[test]
+fn shared_meshes_topology_matches_table() {
+    let Some((dir, rows)) = mesh_table() else {
+        return;
+    };
+    for row in &rows {
+        let name = &row["name"];
+        let mesh = load(&dir, name);
+        let topo = mesh.topology();
+        let num = |c: &str| row[c].parse::<usize>().unwrap();
+        assert_eq!(topo.n_edges(), num("edges"), "{name}");
+        assert_eq!(topo.n_boundary_edges(), num("boundary_edges"), "{name}");
+        assert_eq!(
+            topo.euler_characteristic(),
+            row["euler"].parse::<i64>().unwrap(),
+            "{name}"
+        );
+        assert_eq!(topo.n_components(), 1, "{name}");
+        // The table leaves the genus of bounded meshes open ("None"); ours is defined there
+        // by χ = 2 − 2g − b, and all the bounded test meshes are genus 0.
+        let expected_genus = row["genus"].parse::<i64>().unwrap_or(0);
+        assert_eq!(topo.genus(), Some(expected_genus), "{name}");
+        check_topology_invariants(&mesh);
+        assert!(mesh.report().zero_area_faces.is_empty(), "{name}");
+        let min_angle: f64 = row["min_angle_deg"].parse().unwrap();
+        assert!(
+            (mesh.report().min_angle_degrees - min_angle).abs() < 1e-3,
+            "{name}"
+        );
+        // Every star is regular; closed stars rescale to a full turn.
+        let polar = PolarCoordinates::compute(&mesh);
+        for vi in 0..mesh.n_vertices() as u32 {
+            let v = VertexId(vi);
+            assert_eq!(polar.status(v), PolarStatus::Regular, "{name} {v}");
+            if !topo.is_boundary_vertex(v) {
+                let turn = polar.angle_scale(v) * polar.angle_sum(v);
+                assert!((turn - std::f64::consts::TAU).abs() < 1e-12, "{name} {v}");
+            }
+        }
+    }
+}
+
+#[test]
+fn shared_flat_meshes_map_isometrically() {
+    let Some((dir, _)) = mesh_table() else { return };
+    assert_flat_isometry(&load(&dir, "plane_jit_17"));
+    // prism_24x33: every vertex is on one of the 24 vertical edges (circumradius 1).
+    let prism = load(&dir, "prism_24x33");
+    let n_sides = 24i64;
+    let side = 2.0 * (std::f64::consts::PI / n_sides as f64).sin();
+    let edge_of = |v: VertexId| {
+        let p = prism.position(v);
+        (to_f64(p.y).atan2(to_f64(p.x)) / (std::f64::consts::TAU / n_sides as f64)).round() as i64
+    };
+    let unrolled = |a: VertexId, b: VertexId| {
+        let di = (edge_of(a) - edge_of(b)).rem_euclid(n_sides);
+        let di = di.min(n_sides - di) as f64;
+        let dz = prism.position(a).z - prism.position(b).z;
+        ((di * side).powi(2) + dz * dz).sqrt()
+    };
+    assert_isometry(&prism, unrolled);
+}
+
+#[test]
+fn generators_reproduce_the_shared_regular_meshes() {
+    let Some((dir, rows)) = mesh_table() else {
+        return;
+    };
+    let row = |name: &str| rows.iter().find(|r| r["name"] == name).unwrap();
+    for level in 0..4u32 {
+        let name = format!("icosphere_L{level}");
+        let ours = dg_mesh::generators::icosphere::<f64>(level, 1.0).unwrap();
+        let theirs = load(&dir, &name);
+        assert_eq!(
+            (ours.n_vertices(), ours.n_faces()),
+            (theirs.n_vertices(), theirs.n_faces())
+        );
+        let min_angle: f64 = row(&name)["min_angle_deg"].parse().unwrap();
+        assert!(
+            (ours.report().min_angle_degrees - min_angle).abs() < 1e-3,
+            "{name}"
+        );
+        let mean: f64 = row(&name)["mean_edge"].parse().unwrap();
+        assert!((ours.mean_edge_length() - mean).abs() < 1e-5, "{name}");
+    }
+    // Same layout as torus_reg_20x8: vertex (i, j) has id i·nv + j.
+    let ours = dg_mesh::generators::torus::<f64>(1.0, 0.4, 20, 8).unwrap();
+    let theirs = load(&dir, "torus_reg_20x8");
+    for (a, b) in ours.positions().iter().zip(theirs.positions()) {
+        assert!((a - b).norm() < 1e-15);
+    }
+    let min_angle: f64 = row("torus_reg_20x8")["min_angle_deg"].parse().unwrap();
+    assert!((ours.report().min_angle_degrees - min_angle).abs() < 1e-3);
+}
