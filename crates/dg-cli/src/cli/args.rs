@@ -256,7 +256,8 @@ pub struct RenderArgs {
     /// Glyphs on top: metric crosses or gradient arrows.
     #[arg(long, value_enum)]
     pub glyphs: Option<GlyphKind>,
-    /// Camera azimuth and elevation in degrees.
+    /// Camera azimuth and elevation in degrees. With --up z, 0,0 looks from the -y side with
+    /// x to the right, 0,90 straight down with x right and y up; with --up y, 0,0 looks from +z.
     #[arg(long, value_name = "AZ,EL", value_parser = view, default_value = "30,20",
           allow_hyphen_values = true)]
     pub view: (f64, f64),
