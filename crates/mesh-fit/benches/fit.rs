@@ -39,7 +39,11 @@ fn bench_fit(c: &mut Criterion) {
         let f: Vec<f64> = mesh.positions().iter().map(|p| p.x * p.y + p.z).collect();
         group.throughput(Throughput::Elements(m.nnz() as u64));
         group.bench_function(format!("mul_vec/icosphere/{n}"), |b| {
-            b.iter_batched(|| f.clone(), |f| black_box(sparse_mul_vec(&m, &f)), BatchSize::LargeInput)
+            b.iter_batched(
+                || f.clone(),
+                |f| black_box(sparse_mul_vec(&m, &f)),
+                BatchSize::LargeInput,
+            )
         });
     }
     group.finish();

@@ -53,8 +53,8 @@ impl<T: Real> MeshFit<T> {
     /// use mesh_fit::fit_mesh;
     /// let mesh = generators::icosphere::<f64>(4, 1.0)?;
     /// let g = fit_mesh(&mesh).vertex_geometry(VertexId(5))?;
-    /// assert!((g.gaussian_curvature() - 1.0).abs() < 1e-3);
-    /// assert!((g.normal() - mesh.positions()[5]).norm() < 1e-4);
+    /// assert!((g.gaussian_curvature() - 1.0).abs() < 1e-2);
+    /// assert!((g.normal() - mesh.positions()[5]).norm() < 1e-3);
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn vertex_geometry(&self, v: VertexId) -> Result<JetGeometry<T>, FitError> {

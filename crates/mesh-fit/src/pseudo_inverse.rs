@@ -6,7 +6,8 @@
 //! stencil and not its size (the fit is then invariant under scaling, up to round-off).
 //! `C = D⁻¹ (WÂ)⁺ W`, computed
 //! - by Cholesky on the 5×5 normal equations `N = ÂᵀW²Â` when `N` is positive definite and
-//!   `κ(WÂ) ≤ ε^(−1/3)` (where squaring the condition number costs at most a third of the digits),
+//!   `κ(WÂ) ≤ ε^(−1/3)` (where squaring the condition number costs at most a third of the digits);
+//!   `κ` is estimated as `sqrt(‖N‖_F ‖N⁻¹‖_F)`, within a factor `√5` above the 2-norm value,
 //! - otherwise by an SVD of `WÂ`, treating singular values below `tol · σ_max` as zero
 //!   (the minimum-norm least-squares solution for rank-deficient stencils).
 
@@ -30,19 +31,37 @@ fn monomials<T: Real>(u: &Vector2<T>, inv_h: T) -> Vector5<T> {
     Vector5::new(s, t, s * s, s * t, t * t)
 }
 
-/// The condition number of `WÂ` from the eigenvalues of `N` (`∞` if `N` is singular).
-fn condition_from_normal<T: Real>(n: &Matrix5<T>) -> f64 {
-    let ev = n.symmetric_eigenvalues();
-    let (mut lo, mut hi) = (ev[0], ev[0]);
-    for k in 1..5 {
-        lo = lo.min(ev[k]);
-        hi = hi.max(ev[k]);
+/// `sqrt(‖N‖_F ‖N⁻¹‖_F)`: an estimate of the 2-norm condition number of `WÂ` that is never
+/// below it and at most `√5` times above it (cheap: `N⁻¹` is needed anyway).
+fn condition_estimate<T: Real>(n: &Matrix5<T>, n_inv: &Matrix5<T>) -> f64 {
+    to_f64((n.norm() * n_inv.norm()).sqrt())
+}
+
+/// Normal matrix `N = ÂᵀW²Â` of the scaled weighted design matrix.
+fn normal_matrix<T: Real>(points: &[Vector2<T>], weights: &[T], inv_h: T) -> Matrix5<T> {
+    let mut n = Matrix5::<T>::zeros();
+    for (m, u) in points.iter().enumerate() {
+        let a = monomials(u, inv_h);
+        let w = if weights.is_empty() {
+            T::one()
+        } else {
+            weights[m]
+        };
+        let w2 = w * w;
+        // Symmetric rank-one update, upper triangle only.
+        for c in 0..5 {
+            let ac = a[c] * w2;
+            for r in 0..=c {
+                n[(r, c)] += a[r] * ac;
+            }
+        }
     }
-    if lo > T::zero() && hi > T::zero() {
-        to_f64((hi / lo).sqrt())
-    } else {
-        f64::INFINITY
+    for c in 0..5 {
+        for r in 0..c {
+            n[(c, r)] = n[(r, c)];
+        }
     }
+    n
 }
 
 /// Computes the columns `c_m` (5 coefficients each) of `C` for the stencil `points` with
@@ -70,40 +89,24 @@ pub(crate) fn pseudo_inverse_into<T: Real>(
     let d_inv = Vector5::new(inv_h, inv_h, inv_h * inv_h, inv_h * inv_h, inv_h * inv_h);
 
     if k >= 5 {
-        let mut n = Matrix5::<T>::zeros();
-        for (m, u) in points.iter().enumerate() {
-            let a = monomials(u, inv_h);
-            let w2 = weight(m) * weight(m);
-            // Symmetric rank-one update, upper triangle only.
-            for c in 0..5 {
-                let ac = a[c] * w2;
-                for r in 0..=c {
-                    n[(r, c)] += a[r] * ac;
-                }
-            }
-        }
-        for c in 0..5 {
-            for r in 0..c {
-                n[(c, r)] = n[(r, c)];
-            }
-        }
-        let condition = condition_from_normal(&n);
+        let n = normal_matrix(points, weights, inv_h);
         let limit = to_f64(epsilon::<T>()).powf(-1.0 / 3.0);
-        if condition <= limit
-            && let Some(chol) = n.cholesky()
-        {
+        if let Some(chol) = n.cholesky() {
             let n_inv = chol.inverse();
-            for (m, u) in points.iter().enumerate() {
-                let a = monomials(u, inv_h);
-                let w2 = weight(m) * weight(m);
-                let c = (n_inv * a).component_mul(&d_inv) * w2;
-                out.push([c[0], c[1], c[2], c[3], c[4]]);
+            let condition = condition_estimate(&n, &n_inv);
+            if condition <= limit {
+                for (m, u) in points.iter().enumerate() {
+                    let a = monomials(u, inv_h);
+                    let w2 = weight(m) * weight(m);
+                    let c = (n_inv * a).component_mul(&d_inv) * w2;
+                    out.push([c[0], c[1], c[2], c[3], c[4]]);
+                }
+                return PinvInfo {
+                    rank: 5,
+                    condition,
+                    method: PseudoInverseMethod::NormalEquations,
+                };
             }
-            return PinvInfo {
-                rank: 5,
-                condition,
-                method: PseudoInverseMethod::NormalEquations,
-            };
         }
     }
     svd_pseudo_inverse_into(points, &weight, inv_h, &d_inv, rank_tolerance, out)
@@ -179,22 +182,15 @@ fn svd_pseudo_inverse_into<T: Real>(
     }
 }
 
-/// The condition number of the scaled weighted design matrix alone (for the automatic stencil
-/// policy), `∞` for fewer than 5 points or a singular matrix.
+/// The condition estimate of the scaled weighted design matrix alone (for the automatic
+/// stencil policy), `∞` for fewer than 5 points or a singular normal matrix.
 pub(crate) fn design_condition<T: Real>(points: &[Vector2<T>], weights: &[T], h: T) -> f64 {
     if points.len() < 5 {
         return f64::INFINITY;
     }
-    let inv_h = T::one() / h;
-    let mut n = Matrix5::<T>::zeros();
-    for (m, u) in points.iter().enumerate() {
-        let a = monomials(u, inv_h);
-        let w = if weights.is_empty() {
-            T::one()
-        } else {
-            weights[m]
-        };
-        n += a * a.transpose() * (w * w);
+    let n = normal_matrix(points, weights, T::one() / h);
+    match n.cholesky() {
+        Some(chol) => condition_estimate(&n, &chol.inverse()),
+        None => f64::INFINITY,
     }
-    condition_from_normal(&n)
 }

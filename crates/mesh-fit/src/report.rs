@@ -47,7 +47,9 @@ pub struct FitReport {
     pub rows: usize,
     /// Numerical rank of the weighted design matrix (5 for a full fit).
     pub rank: usize,
-    /// 2-norm condition number of the scaled weighted design matrix `W Â`
+    /// Condition number of the scaled weighted design matrix `W Â`: exact 2-norm value from
+    /// the SVD, or on the normal-equation path the estimate `sqrt(‖N‖_F ‖N⁻¹‖_F)`
+    /// (`N = ÂᵀW²Â`), which lies between `κ₂` and `√5 κ₂`
     /// (columns scaled by the mean 1-ring radius `r̄`: `s/r̄, t/r̄, s²/r̄², …`), so it measures the
     /// shape of the stencil, not its size. `f64::INFINITY` when rank-deficient.
     pub condition: f64,

@@ -19,7 +19,12 @@ fn curvature_errors<T: Real, S: AnalyticSurface<T>>(
         let c = c.as_ref().expect("every vertex of a closed mesh is fitted");
         let (s, t) = params(p);
         let (k1, k2) = surface.exact_principal_curvatures(s, t);
-        let exact = [surface.exact_gaussian_curvature(s, t), surface.exact_mean_curvature(s, t), k1, k2];
+        let exact = [
+            surface.exact_gaussian_curvature(s, t),
+            surface.exact_mean_curvature(s, t),
+            k1,
+            k2,
+        ];
         let got = [c.gaussian, c.mean, c.principal.k1, c.principal.k2];
         for k in 0..4 {
             e[k] += to_f64(got[k] - exact[k]).abs();
@@ -31,11 +36,21 @@ fn curvature_errors<T: Real, S: AnalyticSurface<T>>(
 fn print_ladder(name: &str, h: &[f64], errors: &[[f64; 4]]) {
     println!("{name}: mean |error| of K, H, k1, k2 and observed orders");
     for (k, e) in errors.iter().enumerate() {
-        println!("  h = {:.4}: K {:.3e} H {:.3e} k1 {:.3e} k2 {:.3e}", h[k], e[0], e[1], e[2], e[3]);
+        println!(
+            "  h = {:.4}: K {:.3e} H {:.3e} k1 {:.3e} k2 {:.3e}",
+            h[k], e[0], e[1], e[2], e[3]
+        );
     }
     for q in 0..4 {
         let col: Vec<f64> = errors.iter().map(|e| e[q]).collect();
-        println!("  orders[{}]: {:?}", ["K", "H", "k1", "k2"][q], orders(h, &col).iter().map(|o| (o * 100.0).round() / 100.0).collect::<Vec<_>>());
+        println!(
+            "  orders[{}]: {:?}",
+            ["K", "H", "k1", "k2"][q],
+            orders(h, &col)
+                .iter()
+                .map(|o| (o * 100.0).round() / 100.0)
+                .collect::<Vec<_>>()
+        );
     }
 }
 
@@ -49,11 +64,19 @@ fn assert_converges(name: &str, h: &[f64], errors: &[[f64; 4]], min_order: f64) 
     for q in 0..4 {
         let col: Vec<f64> = errors.iter().map(|e| e[q]).collect();
         for k in 1..col.len() {
-            assert!(col[k] < col[k - 1], "{name}: error {q} grew from {:e} to {:e}", col[k - 1], col[k]);
+            assert!(
+                col[k] < col[k - 1],
+                "{name}: error {q} grew from {:e} to {:e}",
+                col[k - 1],
+                col[k]
+            );
         }
         let n = col.len() - 1;
         let overall = (col[0] / col[n]).ln() / (h[0] / h[n]).ln();
-        assert!(overall >= min_order, "{name}: overall order {overall:.2} of quantity {q} < {min_order}");
+        assert!(
+            overall >= min_order,
+            "{name}: overall order {overall:.2} of quantity {q} < {min_order}"
+        );
     }
 }
 
@@ -114,34 +137,65 @@ fn more_accurate_than_libigl_on_the_shared_meshes() {
     let mut misses = Vec::new();
     for name in names {
         let csv = Csv::read(&data.join("curvature").join(format!("{name}.csv"))).unwrap();
-        let Some(k1x) = csv.column("k1_exact") else { continue };
+        let Some(k1x) = csv.column("k1_exact") else {
+            continue;
+        };
         let k2x = csv.column("k2_exact").unwrap();
-        let loaded = dg_mesh::io::read_mesh::<f64>(data.join("meshes").join(format!("{name}.obj"))).unwrap();
+        let loaded =
+            dg_mesh::io::read_mesh::<f64>(data.join("meshes").join(format!("{name}.obj"))).unwrap();
         let mesh = loaded.mesh;
         let kx: Vec<f64> = k1x.iter().zip(&k2x).map(|(a, b)| a * b).collect();
         let hx: Vec<f64> = k1x.iter().zip(&k2x).map(|(a, b)| (a + b) / 2.0).collect();
         let errors_of = |k1: &[f64], k2: &[f64]| {
             let k: Vec<f64> = k1.iter().zip(k2).map(|(a, b)| a * b).collect();
             let h: Vec<f64> = k1.iter().zip(k2).map(|(a, b)| (a + b) / 2.0).collect();
-            [mean_abs_diff(&k, &kx), mean_abs_diff(&h, &hx), mean_abs_diff(k1, &k1x), mean_abs_diff(k2, &k2x)]
+            [
+                mean_abs_diff(&k, &kx),
+                mean_abs_diff(&h, &hx),
+                mean_abs_diff(k1, &k1x),
+                mean_abs_diff(k2, &k2x),
+            ]
         };
         let ours_for = |options: &FitOptions| {
             let curv = fit_mesh_with(&mesh, options).vertex_curvatures();
-            let k1: Vec<f64> = curv.iter().map(|c| c.as_ref().unwrap().principal.k1).collect();
-            let k2: Vec<f64> = curv.iter().map(|c| c.as_ref().unwrap().principal.k2).collect();
+            let k1: Vec<f64> = curv
+                .iter()
+                .map(|c| c.as_ref().unwrap().principal.k1)
+                .collect();
+            let k2: Vec<f64> = curv
+                .iter()
+                .map(|c| c.as_ref().unwrap().principal.k2)
+                .collect();
             errors_of(&k1, &k2)
         };
         let ours = ours_for(&FitOptions::default());
         let paper = ours_for(&FitOptions::paper());
-        let igl5 = errors_of(&csv.column("igl_k1").unwrap(), &csv.column("igl_k2").unwrap());
-        let igl2 = errors_of(&csv.column("igl_r2_k1").unwrap(), &csv.column("igl_r2_k2").unwrap());
+        let igl5 = errors_of(
+            &csv.column("igl_k1").unwrap(),
+            &csv.column("igl_k2").unwrap(),
+        );
+        let igl2 = errors_of(
+            &csv.column("igl_r2_k1").unwrap(),
+            &csv.column("igl_r2_k2").unwrap(),
+        );
         println!("{name:18}        K          H          k1         k2");
-        for (label, e) in [("ours (default)", ours), ("paper 1-ring", paper), ("igl radius 5", igl5), ("igl radius 2", igl2)] {
-            println!("  {label:15} {:.3e}  {:.3e}  {:.3e}  {:.3e}", e[0], e[1], e[2], e[3]);
+        for (label, e) in [
+            ("ours (default)", ours),
+            ("paper 1-ring", paper),
+            ("igl radius 5", igl5),
+            ("igl radius 2", igl2),
+        ] {
+            println!(
+                "  {label:15} {:.3e}  {:.3e}  {:.3e}  {:.3e}",
+                e[0], e[1], e[2], e[3]
+            );
         }
         for q in 0..4 {
             if ours[q] >= igl5[q].min(igl2[q]) {
-                misses.push(format!("{name}: quantity {q}: ours {:e} vs igl {:e} / {:e}", ours[q], igl5[q], igl2[q]));
+                misses.push(format!(
+                    "{name}: quantity {q}: ours {:e} vs igl {:e} / {:e}",
+                    ours[q], igl5[q], igl2[q]
+                ));
             }
         }
         compared += 1;
@@ -159,7 +213,9 @@ fn more_accurate_than_libigl_on_the_shared_meshes() {
 #[test]
 fn bunny_is_fitted_everywhere() {
     let Some(data) = data_dir() else { return };
-    let mesh = dg_mesh::io::read_mesh::<f64>(data.join("meshes/bunny_70k.obj")).unwrap().mesh;
+    let mesh = dg_mesh::io::read_mesh::<f64>(data.join("meshes/bunny_70k.obj"))
+        .unwrap()
+        .mesh;
     let fit = fit_mesh(&mesh);
     let summary = fit.summary();
     println!("bunny_70k: {summary:?}");
@@ -168,6 +224,12 @@ fn bunny_is_fitted_everywhere() {
         assert!(q.coeffs.iter().all(|c| c.iter().all(|x| x.is_finite())));
     }
     let curv = fit.vertex_curvatures();
-    let ok = curv.iter().filter(|c| c.as_ref().is_ok_and(|c| c.gaussian.is_finite() && c.mean.is_finite())).count();
+    let ok = curv
+        .iter()
+        .filter(|c| {
+            c.as_ref()
+                .is_ok_and(|c| c.gaussian.is_finite() && c.mean.is_finite())
+        })
+        .count();
     assert_eq!(ok, mesh.n_vertices());
 }

@@ -3,8 +3,8 @@
 use crate::for_each_real;
 use crate::support::exact_tol;
 use dg_core::{
-    AnalyticSurface, HeightFunction, JetGeometry, LocalField, LocalParametrization, MongePatch,
-    Real, Vector2, Vector3, lit, symmetric_eigen2, to_f64, Matrix2,
+    AnalyticSurface, HeightFunction, JetGeometry, LocalField, LocalParametrization, Matrix2,
+    MongePatch, Real, Vector2, Vector3, lit, symmetric_eigen2, to_f64,
 };
 use dg_mesh::{TriMesh, VertexId, generators};
 use mesh_fit::{FitOptions, MeshFit, StencilPolicy, fit_mesh_with, fit_vertex_quadric_with};
@@ -22,7 +22,9 @@ pub fn planar_with_low_valence<T: Real>() -> (TriMesh<T>, VertexId, VertexId) {
             .all(|&v| !topo.is_boundary_vertex(VertexId(v)))
     };
     // Centroid split of the first face with interior vertices only.
-    let f0 = (0..faces.len()).find(|&f| interior_face(&faces, f)).unwrap();
+    let f0 = (0..faces.len())
+        .find(|&f| interior_face(&faces, f))
+        .unwrap();
     let [a, b, c] = faces[f0];
     let centre = (pos[a as usize] + pos[b as usize] + pos[c as usize]) / lit::<T>(3.0);
     let v3 = pos.len() as u32;
@@ -31,7 +33,9 @@ pub fn planar_with_low_valence<T: Real>() -> (TriMesh<T>, VertexId, VertexId) {
     faces.push([b, c, v3]);
     faces.push([c, a, v3]);
     // Midpoint split of an interior edge of a face far from f0.
-    let f1 = (faces.len() / 2..faces.len()).find(|&f| interior_face(&faces, f)).unwrap();
+    let f1 = (faces.len() / 2..faces.len())
+        .find(|&f| interior_face(&faces, f))
+        .unwrap();
     let [p, q, r] = faces[f1];
     let g = (0..faces.len())
         .find(|&g| g != f1 && faces[g].contains(&p) && faces[g].contains(&q))
@@ -73,23 +77,39 @@ fn check_flat_field<T: Real>(mesh: &TriMesh<T>, fit: &MeshFit<T>, c: &[f64; 6]) 
         checked += 1;
         let op = ops[i].as_ref().unwrap();
         let (x, y) = (to_f64(p.x), to_f64(p.y));
-        let grad = [c[1] + 2.0 * c[3] * x + c[4] * y, c[2] + c[4] * x + 2.0 * c[5] * y, 0.0];
+        let grad = [
+            c[1] + 2.0 * c[3] * x + c[4] * y,
+            c[2] + c[4] * x + 2.0 * c[5] * y,
+            0.0,
+        ];
         let tol1 = exact_tol::<T>(kappa, 1.0 / h);
         let tol2 = exact_tol::<T>(kappa, 1.0 / (h * h));
         for k in 0..3 {
             let e = (to_f64(op.gradient[k]) - grad[k]).abs();
-            assert!(e <= tol1, "vertex {i}: gradient[{k}] error {e:e} > {tol1:e}");
+            assert!(
+                e <= tol1,
+                "vertex {i}: gradient[{k}] error {e:e} > {tol1:e}"
+            );
         }
         let e = (to_f64(op.laplacian) - 2.0 * (c[3] + c[5])).abs();
         assert!(e <= tol2, "vertex {i}: Laplacian error {e:e} > {tol2:e}");
         let e = (to_f64(op.hessian_eigen.min) - eig.min).abs()
             + (to_f64(op.hessian_eigen.max) - eig.max).abs();
-        assert!(e <= 2.0 * tol2, "vertex {i}: Hessian eigenvalue error {e:e}");
+        assert!(
+            e <= 2.0 * tol2,
+            "vertex {i}: Hessian eigenvalue error {e:e}"
+        );
         // The geometry quadric of a planar mesh is the plane: K = H = 0, normal +z.
         let g = fit.vertex_geometry(VertexId(i as u32)).unwrap();
         let (k, hm) = (to_f64(g.gaussian_curvature()), to_f64(g.mean_curvature()));
-        assert!(k.abs() <= tol2 && hm.abs() <= tol2, "vertex {i}: K {k:e}, H {hm:e}");
-        assert!((to_f64(g.normal().z) - 1.0).abs() <= tol1, "vertex {i}: normal");
+        assert!(
+            k.abs() <= tol2 && hm.abs() <= tol2,
+            "vertex {i}: K {k:e}, H {hm:e}"
+        );
+        assert!(
+            (to_f64(g.normal().z) - 1.0).abs() <= tol1,
+            "vertex {i}: normal"
+        );
     }
     checked
 }

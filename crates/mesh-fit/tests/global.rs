@@ -10,7 +10,8 @@ use mesh_fit::{
 };
 
 fn jittered_torus<T: Real>() -> TriMesh<T> {
-    generators::torus_with::<T>(lit(1.0), lit(0.4), 48, 20, &generators::Jitter::new(0.3, 4)).unwrap()
+    generators::torus_with::<T>(lit(1.0), lit(0.4), 48, 20, &generators::Jitter::new(0.3, 4))
+        .unwrap()
 }
 
 for_each_real!(global {

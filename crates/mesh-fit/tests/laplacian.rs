@@ -13,10 +13,9 @@ fn harmonic_error<T: Real>(mesh: &TriMesh<T>, lap: &sprs::CsMat<T>, l: u32, radi
     let ly = sparse_mul_vec(lap, &values);
     let lambda = f64::from(l * (l + 1)) / (radius * radius);
     let scale = values.iter().fold(0.0f64, |m, v| m.max(to_f64(*v).abs()));
-    let err = ly
-        .iter()
-        .zip(&values)
-        .fold(0.0f64, |m, (a, b)| m.max((to_f64(*a) + lambda * to_f64(*b)).abs()));
+    let err = ly.iter().zip(&values).fold(0.0f64, |m, (a, b)| {
+        m.max((to_f64(*a) + lambda * to_f64(*b)).abs())
+    });
     err / (lambda * scale)
 }
 
@@ -79,10 +78,15 @@ for_each_real!(harmonics {
 #[test]
 fn more_accurate_than_cotan_on_icosphere_l2() {
     let Some(data) = data_dir() else { return };
-    let mesh = dg_mesh::io::read_mesh::<f64>(data.join("meshes/icosphere_L2.obj")).unwrap().mesh;
+    let mesh = dg_mesh::io::read_mesh::<f64>(data.join("meshes/icosphere_L2.obj"))
+        .unwrap()
+        .mesh;
     let n = mesh.n_vertices();
     let triplets = Csv::read(&data.join("cotan/icosphere_L2_L.csv")).unwrap();
-    let mass = Csv::read(&data.join("cotan/icosphere_L2_M.csv")).unwrap().column("mass").unwrap();
+    let mass = Csv::read(&data.join("cotan/icosphere_L2_M.csv"))
+        .unwrap()
+        .column("mass")
+        .unwrap();
     let mut tri = sprs::TriMat::new((n, n));
     for r in &triplets.rows {
         tri.add_triplet(r[0] as usize, r[1] as usize, r[2] / mass[r[0] as usize]);
@@ -90,14 +94,24 @@ fn more_accurate_than_cotan_on_icosphere_l2() {
     let cotan: sprs::CsMat<f64> = tri.to_csr();
     let ours = fit_mesh(&mesh).laplacian_matrix().matrix;
     for l in 1..=4 {
-        let (e_ours, e_cot) = (harmonic_error(&mesh, &ours, l, 1.0), harmonic_error(&mesh, &cotan, l, 1.0));
-        let paper = fit_mesh_with(&mesh, &FitOptions::paper()).laplacian_matrix().matrix;
+        let (e_ours, e_cot) = (
+            harmonic_error(&mesh, &ours, l, 1.0),
+            harmonic_error(&mesh, &cotan, l, 1.0),
+        );
+        let paper = fit_mesh_with(&mesh, &FitOptions::paper())
+            .laplacian_matrix()
+            .matrix;
         let e_paper = harmonic_error(&mesh, &paper, l, 1.0);
-        println!("icosphere_L2, l = {l}: ours {e_ours:.3e}, paper {e_paper:.3e}, cotan {e_cot:.3e}");
+        println!(
+            "icosphere_L2, l = {l}: ours {e_ours:.3e}, paper {e_paper:.3e}, cotan {e_cot:.3e}"
+        );
         // Known miss: for l = 1 the cotangent Laplacian is more accurate on this mesh (in the
         // max norm; see the crate report). For l = 2..4 ours must be.
         if l >= 2 {
-            assert!(e_ours < e_cot, "l = {l}: ours {e_ours:e} vs cotan {e_cot:e}");
+            assert!(
+                e_ours < e_cot,
+                "l = {l}: ours {e_ours:e} vs cotan {e_cot:e}"
+            );
         }
     }
 }
@@ -107,7 +121,8 @@ fn more_accurate_than_cotan_on_icosphere_l2() {
 fn position_laplacian_is_minus_two_h_n() {
     let mesh = generators::icosphere::<f64>(4, 1.0).unwrap();
     let lap = fit_mesh(&mesh).laplacian_matrix().matrix;
-    let coords: [Vec<f64>; 3] = std::array::from_fn(|k| mesh.positions().iter().map(|p| p[k]).collect());
+    let coords: [Vec<f64>; 3] =
+        std::array::from_fn(|k| mesh.positions().iter().map(|p| p[k]).collect());
     let l: Vec<Vec<f64>> = coords.iter().map(|c| sparse_mul_vec(&lap, c)).collect();
     for (i, p) in mesh.positions().iter().enumerate() {
         let lx = Vector3::new(l[0][i], l[1][i], l[2][i]);

@@ -33,7 +33,11 @@ impl Csv {
         let mut lines = text.lines();
         let header = lines.next()?.split(',').map(str::to_owned).collect();
         let rows = lines
-            .map(|l| l.split(',').map(|x| x.parse().unwrap_or(f64::NAN)).collect())
+            .map(|l| {
+                l.split(',')
+                    .map(|x| x.parse().unwrap_or(f64::NAN))
+                    .collect()
+            })
             .collect();
         Some(Self { header, rows })
     }
