@@ -314,6 +314,32 @@ impl<'a, T: Real> SurfaceEvaluator<'a, T> {
         }))
     }
 
+    /// [`evaluate_batch`](Self::evaluate_batch) writing into `out` (cleared first), so that a
+    /// caller evaluating many batches reuses one buffer instead of allocating per batch.
+    ///
+    /// # Errors
+    /// As [`evaluate_batch`](Self::evaluate_batch).
+    pub fn evaluate_batch_into(
+        &self,
+        points: &[SurfacePoint<T>],
+        fields: &[&[QuadraticField<T>]],
+        execution: Execution,
+        out: &mut Vec<Result<PointEvaluation<T>, BlendError>>,
+    ) -> Result<(), BlendError> {
+        self.check_fields(fields)?;
+        out.clear();
+        let f = |p: &SurfacePoint<T>| self.evaluate_unchecked(p, fields);
+        match execution {
+            Execution::Sequential => out.extend(points.iter().map(f)),
+            Execution::Parallel => points
+                .par_iter()
+                .with_min_len(256)
+                .map(f)
+                .collect_into_vec(out),
+        }
+        Ok(())
+    }
+
     /// The blended (or, for the baseline, interpolated) position at `p`: shorthand for
     /// `geometry(p)?.position`.
     ///

@@ -53,13 +53,13 @@ impl<T: Real> TriangleFrame<T> {
     /// or `None` if `d` has no component in the face plane.
     ///
     /// `(s × d)·n = d·(n × s) = d·t`, so this is the polar angle of `d` in the frame; cosine and
-    /// sine are returned directly (`(s·d, (s×d)·n) / hypot`), which equals `cos`/`sin` of the
+    /// sine are returned directly (`(s·d, (s×d)·n) / |(s·d, (s×d)·n)|`), which equals `cos`/`sin` of the
     /// `atan2` angle without evaluating trigonometric functions. The same expression is used for
     /// every corner.
     pub fn signed_angle_cos_sin(&self, d: &Vector3<T>) -> Option<(T, T)> {
         let x = self.s_axis.dot(d);
         let y = self.s_axis.cross(d).dot(&self.normal);
-        let r = x.hypot(y);
+        let r = (x * x + y * y).sqrt();
         (r > T::zero() && r.is_finite()).then(|| (x / r, y / r))
     }
 }

@@ -8,7 +8,8 @@
 
 use dg_core::{Real, Vector3};
 use dg_mesh::SurfacePoint;
-use sprs::{CsMat, TriMat};
+use rayon::prelude::*;
+use sprs::CsMat;
 
 use crate::BlendError;
 use crate::evaluator::{Execution, PointFrame, SurfaceEvaluator};
@@ -78,49 +79,41 @@ impl<T: Real> SparseEvaluation<T> {
             });
         }
         let m = frames.len();
-        let mut value = TriMat::new((m, n));
-        let mut gradient = TriMat::new((3 * m, n));
-        let mut laplacian = TriMat::new((m, n));
+        // Per point: the five rows (value, ∇x, ∇y, ∇z, Δ) as sorted, merged (column, value)
+        // lists; points are independent, so they are assembled in parallel and concatenated
+        // in order (the same bits as a sequential assembly).
+        let rows: Vec<Result<PointRows<T>, BlendError>> = frames
+            .par_iter()
+            .with_min_len(64)
+            .map(|frame| frame.clone().map(|f| point_rows(&f, fit)))
+            .collect();
         let mut failures = Vec::new();
-        for (p, frame) in frames.iter().enumerate() {
-            let frame = match frame {
-                Ok(f) => f,
+        let mut value = RowBuilder::new(m, n);
+        let mut gradient = RowBuilder::new(3 * m, n);
+        let mut laplacian = RowBuilder::new(m, n);
+        for (p, r) in rows.into_iter().enumerate() {
+            match r {
+                Ok([v, gx, gy, gz, l]) => {
+                    value.push(v);
+                    gradient.push(gx);
+                    gradient.push(gy);
+                    gradient.push(gz);
+                    laplacian.push(l);
+                }
                 Err(e) => {
-                    failures.push((p, e.clone()));
-                    continue;
-                }
-            };
-            let w = frame.field_functionals();
-            let vertices = frame.vertices();
-            for c in 0..3 {
-                let v = vertices[c].index();
-                let mut emit = |o: usize, col: usize, x: T| {
-                    if x != T::zero() {
-                        match o {
-                            0 => value.add_triplet(p, col, x),
-                            1..=3 => gradient.add_triplet(3 * p + o - 1, col, x),
-                            _ => laplacian.add_triplet(p, col, x),
-                        }
+                    failures.push((p, e));
+                    value.push(Vec::new());
+                    for _ in 0..3 {
+                        gradient.push(Vec::new());
                     }
-                };
-                for o in 0..5 {
-                    emit(o, v, w[c][o][0]);
-                }
-                for k in 1..6 {
-                    if let Some(row) = fit.outer_view(5 * v + k - 1) {
-                        for (col, a) in row.iter() {
-                            for o in 0..5 {
-                                emit(o, col, w[c][o][k] * *a);
-                            }
-                        }
-                    }
+                    laplacian.push(Vec::new());
                 }
             }
         }
         Ok(Self {
-            value: value.to_csr(),
-            gradient: gradient.to_csr(),
-            laplacian: laplacian.to_csr(),
+            value: value.finish(),
+            gradient: gradient.finish(),
+            laplacian: laplacian.finish(),
             failures,
         })
     }
@@ -147,4 +140,78 @@ impl<T: Real> SparseEvaluation<T> {
             laplacian: spmv(&self.laplacian, f),
         })
     }
+}
+
+/// The five sparse rows (value, ∇x, ∇y, ∇z, Δ) of one point, `(column, value)` sorted.
+type PointRows<T> = [Vec<(usize, T)>; 5];
+
+/// Incremental CSR construction from whole rows.
+struct RowBuilder<T> {
+    shape: (usize, usize),
+    indptr: Vec<usize>,
+    indices: Vec<usize>,
+    data: Vec<T>,
+}
+
+impl<T: Real> RowBuilder<T> {
+    fn new(rows: usize, cols: usize) -> Self {
+        let mut indptr = Vec::with_capacity(rows + 1);
+        indptr.push(0);
+        Self {
+            shape: (rows, cols),
+            indptr,
+            indices: Vec::new(),
+            data: Vec::new(),
+        }
+    }
+
+    fn push(&mut self, row: Vec<(usize, T)>) {
+        for (j, x) in row {
+            self.indices.push(j);
+            self.data.push(x);
+        }
+        self.indptr.push(self.indices.len());
+    }
+
+    fn finish(self) -> CsMat<T> {
+        CsMat::new(self.shape, self.indptr, self.indices, self.data)
+    }
+}
+
+/// The five rows of one point: `Σ_c w[c][o][0] e_c + Σ_k w[c][o][k] M_{5c+k−1, ·}`, sorted by
+/// column with duplicates summed.
+fn point_rows<T: Real>(frame: &PointFrame<T>, fit: &CsMat<T>) -> PointRows<T> {
+    let w = frame.field_functionals();
+    let vertices = frame.vertices();
+    let mut entries: Vec<(usize, [T; 5])> = Vec::with_capacity(96);
+    for c in 0..3 {
+        let v = vertices[c].index();
+        entries.push((v, std::array::from_fn(|o| w[c][o][0])));
+        for k in 1..6 {
+            if let Some(row) = fit.outer_view(5 * v + k - 1) {
+                for (col, a) in row.iter() {
+                    entries.push((col, std::array::from_fn(|o| w[c][o][k] * *a)));
+                }
+            }
+        }
+    }
+    entries.sort_by_key(|e| e.0);
+    let mut rows: [Vec<(usize, T)>; 5] = std::array::from_fn(|_| Vec::with_capacity(entries.len()));
+    let mut k = 0;
+    while k < entries.len() {
+        let col = entries[k].0;
+        let mut sum = [T::zero(); 5];
+        while k < entries.len() && entries[k].0 == col {
+            for o in 0..5 {
+                sum[o] += entries[k].1[o];
+            }
+            k += 1;
+        }
+        for o in 0..5 {
+            if sum[o] != T::zero() {
+                rows[o].push((col, sum[o]));
+            }
+        }
+    }
+    rows
 }
