@@ -3,7 +3,7 @@
 //! ```text
 //! cargo run --release -p dg-geodesic --example geodesic_obj -- mesh.obj 0 [reference.csv]
 //! ```
-//! `MESH` may also be `icosphere:LEVEL` (generated). With a reference CSV (`vertex,single,...`), prints the maximum absolute difference.
+//! `MESH` may also be `icosphere:LEVEL` (generated; `WRITE_OBJ=path` saves it). With a reference CSV (`vertex,single,...`), prints the maximum absolute difference.
 
 use std::time::Instant;
 
@@ -22,6 +22,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let mesh = dg_mesh::generators::icosphere::<f64>(level.parse()?, 1.0)?;
         positions = mesh.positions().to_vec();
         faces = mesh.faces().to_vec();
+        if let Ok(out) = std::env::var("WRITE_OBJ") {
+            use std::fmt::Write as _;
+            let mut s = String::new();
+            for p in &positions {
+                writeln!(s, "v {} {} {}", p.x, p.y, p.z)?;
+            }
+            for f in &faces {
+                writeln!(s, "f {} {} {}", f[0] + 1, f[1] + 1, f[2] + 1)?;
+            }
+            std::fs::write(out, s)?;
+        }
         String::new()
     } else {
         std::fs::read_to_string(&args[1])?

@@ -1,16 +1,55 @@
 //! dg-geodesic: exact polyhedral geodesic distances on triangle meshes.
 //!
-//! The distance between two points of a triangle mesh is the length of the shortest path on
-//! the piecewise-flat surface. This crate computes it *exactly* (to round-off) from vertex
-//! sources and from points inside faces, by window propagation: Mitchell–Mount–Papadimitriou
-//! windows (Surazhsky et al. 2005, "Fast exact and approximate geodesics on meshes") organised
-//! the VTP way (Qin et al. 2016): a vertex-oriented priority queue, per-edge window lists and
-//! pruning rules that drop every window a strictly shorter path beats. See [`GeodesicSolver`]
-//! for the rules. It is not Dijkstra, fast marching or the heat method.
+//! The geodesic distance between two points of a triangle mesh is the length of the shortest
+//! path on the piecewise-flat surface. This crate computes it *exactly* — equal to the true
+//! polyhedral distance up to round-off, not an approximation such as Dijkstra on edges, fast
+//! marching or the heat method — from vertex sources and from points of faces, to every
+//! vertex ([`GeodesicSolver::distances`]) and, with [`GeodesicOptions::keep_windows`], to any
+//! point inside a face ([`GeodesicField::distance_at`]).
 //!
-//! Only edge lengths and connectivity are used (the algorithm is intrinsic); saddle vertices
-//! (angle sum > 2π) and boundary vertices emit pseudo-sources. Vertices that no source reaches
-//! (other components) get `+∞`.
+//! # Conventions
+//! - Distances are in mesh units; several sources give the minimum over the sources;
+//!   vertices no source reaches (other components) get `+∞`; with
+//!   [`GeodesicOptions::max_distance`] vertices beyond the cap get `+∞` and all others their
+//!   exact distance.
+//! - Only edge lengths and connectivity are used (the algorithm is intrinsic):
+//!   [`GeodesicSolver::new`] takes a validated [`dg_mesh::TriMesh`],
+//!   [`GeodesicSolver::try_from_arrays`] raw positions and counter-clockwise triangles.
+//! - Generic over [`dg_core::Real`] (`f32` and `f64`); tolerances are relative to edge
+//!   lengths (`0.01 √ε · L`). Degenerate (zero-area, needle, very obtuse) triangles are
+//!   handled: no NaN, no panic.
+//!
+//! # Algorithm
+//! Mitchell–Mount–Papadimitriou *windows* (Surazhsky et al. 2005): a window on an edge is an
+//! interval together with the unfolded image `s` of its (pseudo-)source and that source's
+//! distance `σ`, so that the distance it carries to a point `x` of the interval is
+//! `σ + |x − s|` along a straight ray in the unfolding. Windows are organised the VTP way
+//! (Qin et al. 2016): a vertex-oriented priority queue keyed by `(smallest pending distance,
+//! vertex id)` with stale-entry checks; per-half-edge lists of pending windows; popping vertex
+//! `c` crosses all windows waiting on the edges opposite `c`, first updating `d(c)` and then
+//! creating at most two children per window. Every pruning rule drops only rays that a
+//! strictly shorter real path beats:
+//! - *endpoint walk*: `d(P) + |P x| < σ + |x − s|` for an endpoint `P` of the window's edge;
+//!   as `σ + |x − s| − |P x|` is monotone along the edge, the beaten part is an end interval
+//!   whose boundary solves a linear equation, so windows are trimmed or dropped exactly;
+//! - *pairwise checks* of overlapping windows waiting on the same edge: the two distance
+//!   functions meet at the roots of a quadratic; beaten end pieces are cut from both;
+//! - *one angle, two sides*: a window that is not the best one at `c` through the same edge
+//!   keeps only the rays on its own side of the best ray `z → c`; rays crossing it are beaten
+//!   at the crossing point (triangle inequality);
+//! - a distance cap and degenerate (zero-width) windows.
+//!
+//! Saddle vertices (angle sum > 2π) and boundary vertices become pseudo-sources
+//! (`σ = d(v)`) once their distance is settled. The working memory is the pending windows
+//! only ([`GeodesicStats::peak_windows`], ~56 bytes each for `f64`) plus `O(V + F)`.
+//!
+//! # References
+//! - J. S. B. Mitchell, D. M. Mount, C. H. Papadimitriou, "The discrete geodesic problem",
+//!   SIAM J. Comput. 16(4), 1987.
+//! - V. Surazhsky, T. Surazhsky, D. Kirsanov, S. Gortler, H. Hoppe, "Fast exact and
+//!   approximate geodesics on meshes", ACM TOG 24(3), 2005.
+//! - Y. Qin, X. Han, H. Yu, Y. Yu, J. Zhang, "Fast and exact discrete geodesic computation
+//!   based on triangle-oriented wavefront propagation", ACM TOG 35(4), 2016.
 //!
 //! # Example
 //! ```

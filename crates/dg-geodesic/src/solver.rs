@@ -1,27 +1,10 @@
-//! Exact window propagation with a vertex-oriented priority queue.
+//! Exact window propagation with a vertex-oriented priority queue (see the crate docs for
+//! the rules).
 //!
-//! A *window* lives on half-edge `h` and waits to cross the face of `h`. In the frame of `h`
-//! (start `(0,0)`, end `(L,0)`, opposite corner `c = (cx, cy)`, `cy >= 0`) it holds an interval
-//! `[b0, b1]` of the edge, the unfolded image `s = (sx, sy)`, `sy <= 0`, of its (pseudo-)source
-//! and the distance `σ` of that source: the distance carried to a point `x` of the interval is
-//! `D(x) = σ + |x - s|` and every straight ray from `s` through the interval is a geodesic.
-//!
-//! Pending windows are grouped by the vertex opposite their half-edge; the priority queue holds
-//! vertices keyed by `(smallest pending distance, vertex id)` with stale-entry checks. Popping a
-//! vertex `c` crosses all its pending windows in two passes: the first updates `d(c)` and, per
-//! half-edge, remembers the best visible ray to `c` (its entry point `z` on the edge); the second
-//! propagates each window to the two other edges of the face. Pruning rules, each of which only
-//! drops rays that a strictly shorter real path beats:
-//! - *endpoint walk*: `d(P) + |P x| < D(x)` for an endpoint `P` of the window's edge; because
-//!   `D(x) - |P x|` is monotone along the edge the beaten part is an end interval whose boundary
-//!   solves a linear equation, so windows are trimmed or dropped exactly;
-//! - *one angle, two sides*: a window that is not the best one at `c` through the same edge
-//!   (`σ + |s c| >= d_best(c)`) keeps only rays on its own side of the best ray `z → c`; rays
-//!   crossing it are beaten at the crossing point (triangle inequality);
-//! - *distance cap* (`max_distance`) and degenerate (zero-width) windows.
-//!
-//! Saddle vertices (angle sum > 2π) and boundary vertices become pseudo-sources with
-//! `σ = d(v)` once their distance is settled.
+//! A window lives on half-edge `h` and waits to cross the face of `h`. In the frame of `h`
+//! (start `(0,0)`, end `(L,0)`, opposite corner `c = (cx, cy)`, `cy >= 0`) it holds an
+//! interval `[b0, b1]` of the edge, the unfolded image `s = (sx, sy)`, `sy <= 0`, of its
+//! (pseudo-)source and the distance `σ` of that source: `D(x) = σ + |x - s|`.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
