@@ -118,16 +118,33 @@ pub struct PolarCoordinates<T> {
     has_two_ring: bool,
 }
 
-/// Results of one block of vertices.
-struct BlockOut<T> {
-    one_len: Vec<u32>,
-    one: Vec<(VertexId, Vector2<T>)>,
-    two_len: Vec<u32>,
-    two: Vec<(VertexId, Vector2<T>)>,
-    star: Vec<(FaceId, u8)>,
-    angle_sum: Vec<T>,
-    angle_scale: Vec<T>,
-    status: Vec<PolarStatus>,
+/// One block of consecutive vertices and the parts of the flat arrays it owns.
+struct Block<'a, T> {
+    first: usize,
+    end: usize,
+    one: &'a mut [(VertexId, Vector2<T>)],
+    star: &'a mut [(FaceId, u8)],
+    angle_sum: &'a mut [T],
+    angle_scale: &'a mut [T],
+    status: &'a mut [PolarStatus],
+}
+
+/// The 2-ring of one block (its size is only known once placed).
+struct TwoRingOut<T> {
+    lens: Vec<u32>,
+    entries: Vec<(VertexId, Vector2<T>)>,
+}
+
+/// Offsets `0, l_0, l_0 + l_1, …` of a CSR array.
+fn prefix_offsets(lens: impl Iterator<Item = u32>, n: usize) -> Vec<u32> {
+    let mut off = Vec::with_capacity(n + 1);
+    off.push(0u32);
+    let mut acc = 0u32;
+    for l in lens {
+        acc += l;
+        off.push(acc);
+    }
+    off
 }
 
 /// Per-thread scratch: `slot[v]` is valid when `stamp[v] == generation`.
@@ -198,52 +215,77 @@ impl<T: Real> PolarCoordinates<T> {
     /// Polar coordinates with options (2-ring or not, parallel or sequential).
     pub fn compute_with(mesh: &TriMesh<T>, options: &PolarOptions) -> Self {
         let n = mesh.n_vertices();
-        let blocks: Vec<(usize, usize)> = (0..n.div_ceil(BLOCK))
-            .map(|b| (b * BLOCK, ((b + 1) * BLOCK).min(n)))
-            .collect();
-        let work =
-            |&(first, end): &(usize, usize)| compute_block(mesh, first, end, options.two_ring);
-        let outs: Vec<BlockOut<T>> = if options.parallel {
-            blocks.par_iter().map(work).collect()
-        } else {
-            blocks.iter().map(work).collect()
-        };
-        let concat_offsets = |lens: &mut dyn Iterator<Item = u32>| {
-            let mut off = Vec::with_capacity(n + 1);
-            off.push(0u32);
-            let mut acc = 0u32;
-            for l in lens {
-                acc += l;
-                off.push(acc);
-            }
-            off
-        };
-        let one_offsets = concat_offsets(&mut outs.iter().flat_map(|o| o.one_len.iter().copied()));
-        let two_offsets = concat_offsets(&mut outs.iter().flat_map(|o| o.two_len.iter().copied()));
         let topo = mesh.topology();
-        let star_offsets =
-            concat_offsets(&mut (0..n as u32).map(|v| topo.vertex_degree(VertexId(v)) as u32));
-        let mut result = Self {
-            one_offsets,
-            one_ring: Vec::with_capacity(outs.iter().map(|o| o.one.len()).sum()),
-            two_offsets,
-            two_ring: Vec::with_capacity(outs.iter().map(|o| o.two.len()).sum()),
-            star_offsets,
-            star: Vec::with_capacity(3 * mesh.n_faces()),
-            angle_sum: Vec::with_capacity(n),
-            angle_scale: Vec::with_capacity(n),
-            status: Vec::with_capacity(n),
-            has_two_ring: options.two_ring,
-        };
-        for o in outs {
-            result.one_ring.extend(o.one);
-            result.two_ring.extend(o.two);
-            result.star.extend(o.star);
-            result.angle_sum.extend(o.angle_sum);
-            result.angle_scale.extend(o.angle_scale);
-            result.status.extend(o.status);
+        let one_offsets = prefix_offsets(
+            (0..n as u32).map(|v| topo.vertex_fan(VertexId(v)).len() as u32),
+            n,
+        );
+        let star_offsets = prefix_offsets(
+            (0..n as u32).map(|v| topo.vertex_degree(VertexId(v)) as u32),
+            n,
+        );
+        let mut one_ring = vec![(VertexId(0), Vector2::zeros()); one_offsets[n] as usize];
+        let mut star = vec![(FaceId(0), 0u8); star_offsets[n] as usize];
+        let mut angle_sum = vec![T::zero(); n];
+        let mut angle_scale = vec![T::one(); n];
+        let mut status = vec![PolarStatus::Isolated; n];
+        let mut blocks = Vec::with_capacity(n.div_ceil(BLOCK));
+        {
+            let mut one_rest = &mut one_ring[..];
+            let mut star_rest = &mut star[..];
+            let mut sum_rest = &mut angle_sum[..];
+            let mut scale_rest = &mut angle_scale[..];
+            let mut status_rest = &mut status[..];
+            let mut first = 0;
+            while first < n {
+                let end = (first + BLOCK).min(n);
+                let n_one = (one_offsets[end] - one_offsets[first]) as usize;
+                let n_star = (star_offsets[end] - star_offsets[first]) as usize;
+                let (one, r) = std::mem::take(&mut one_rest).split_at_mut(n_one);
+                one_rest = r;
+                let (st, r) = std::mem::take(&mut star_rest).split_at_mut(n_star);
+                star_rest = r;
+                let (sm, r) = std::mem::take(&mut sum_rest).split_at_mut(end - first);
+                sum_rest = r;
+                let (sc, r) = std::mem::take(&mut scale_rest).split_at_mut(end - first);
+                scale_rest = r;
+                let (stt, r) = std::mem::take(&mut status_rest).split_at_mut(end - first);
+                status_rest = r;
+                blocks.push(Block {
+                    first,
+                    end,
+                    one,
+                    star: st,
+                    angle_sum: sm,
+                    angle_scale: sc,
+                    status: stt,
+                });
+                first = end;
+            }
         }
-        result
+        let work = |block: Block<'_, T>| compute_block(mesh, block, options.two_ring);
+        let outs: Vec<TwoRingOut<T>> = if options.parallel {
+            blocks.into_par_iter().map(work).collect()
+        } else {
+            blocks.into_iter().map(work).collect()
+        };
+        let two_offsets = prefix_offsets(outs.iter().flat_map(|o| o.lens.iter().copied()), n);
+        let mut two_ring = Vec::with_capacity(two_offsets[n] as usize);
+        for o in outs {
+            two_ring.extend(o.entries);
+        }
+        Self {
+            one_offsets,
+            one_ring,
+            two_offsets,
+            two_ring,
+            star_offsets,
+            star,
+            angle_sum,
+            angle_scale,
+            status,
+            has_two_ring: options.two_ring,
+        }
     }
 
     /// Number of vertices covered.
@@ -341,21 +383,13 @@ impl<T: Real> PolarCoordinates<T> {
 
 fn compute_block<T: Real>(
     mesh: &TriMesh<T>,
-    first: usize,
-    end: usize,
+    block: Block<'_, T>,
     with_two_ring: bool,
-) -> BlockOut<T> {
+) -> TwoRingOut<T> {
     let topo = mesh.topology();
-    let count = end - first;
-    let mut out = BlockOut {
-        one_len: Vec::with_capacity(count),
-        one: Vec::new(),
-        two_len: Vec::with_capacity(count),
-        two: Vec::new(),
-        star: Vec::new(),
-        angle_sum: Vec::with_capacity(count),
-        angle_scale: Vec::with_capacity(count),
-        status: Vec::with_capacity(count),
+    let mut out = TwoRingOut {
+        lens: Vec::with_capacity(block.end - block.first),
+        entries: Vec::new(),
     };
     SCRATCH.with(|cell| {
         let mut scratch = cell.borrow_mut();
@@ -364,57 +398,64 @@ fn compute_block<T: Real>(
         let mut placed: Vec<(u32, Vector2<T>)> = Vec::new();
         let mut candidates: Vec<FaceId> = Vec::new();
         let mut proposals: Vec<(u32, Vector2<T>, u32)> = Vec::new();
-        for vi in first..end {
+        let (mut one_pos, mut star_pos) = (0usize, 0usize);
+        for vi in block.first..block.end {
             let v = VertexId(vi as u32);
-            let one_start = out.one.len();
-            let status = one_ring(mesh, v, &mut edges, &mut phi, &mut out);
-            out.one_len.push((out.one.len() - one_start) as u32);
-            out.status.push(status);
-            let two_start = out.two.len();
+            let n_one = topo.vertex_fan(v).len();
+            let n_star = topo.vertex_degree(v);
+            let ring = &mut block.one[one_pos..one_pos + n_one];
+            let star = &mut block.star[star_pos..star_pos + n_star];
+            one_pos += n_one;
+            star_pos += n_star;
+            let (status, theta, sigma) = one_ring(mesh, v, &mut edges, &mut phi, ring, star);
+            let k = vi - block.first;
+            block.status[k] = status;
+            block.angle_sum[k] = theta;
+            block.angle_scale[k] = sigma;
+            let two_start = out.entries.len();
             if with_two_ring && status != PolarStatus::Isolated {
                 two_ring(
                     mesh,
                     topo,
                     v,
-                    &out.one[one_start..],
+                    ring,
                     &mut scratch,
                     &mut placed,
                     &mut candidates,
                     &mut proposals,
-                    &mut out.two,
+                    &mut out.entries,
                 );
             }
-            out.two_len.push((out.two.len() - two_start) as u32);
+            out.lens.push((out.entries.len() - two_start) as u32);
         }
     });
     out
 }
 
-/// Appends the 1-ring coordinates, star faces, Θ and σ of `v`; returns the status.
-/// (Positions are finite after validation, so every comparison below is ordered.)
+/// Writes the 1-ring coordinates and star faces of `v` into `ring` and `star`; returns the
+/// status, `Θ` and `σ`. (Positions are finite after validation, so every comparison below is
+/// ordered.)
 fn one_ring<T: Real>(
     mesh: &TriMesh<T>,
     v: VertexId,
     edges: &mut Vec<Vector3<T>>,
     phi: &mut Vec<T>,
-    out: &mut BlockOut<T>,
-) -> PolarStatus {
+    ring: &mut [(VertexId, Vector2<T>)],
+    star: &mut [(FaceId, u8)],
+) -> (PolarStatus, T, T) {
     let topo = mesh.topology();
     let fan = topo.vertex_fan(v);
     let faces = topo.vertex_faces(v);
     let x = mesh.position(v);
-    for &f in faces {
-        let c = mesh
-            .face_vertices(f)
+    for (slot, &f) in star.iter_mut().zip(faces) {
+        let c = mesh.faces()[f.index()]
             .iter()
-            .position(|&w| w == v)
+            .position(|&w| w == v.0)
             .unwrap_or(0);
-        out.star.push((f, c as u8));
+        *slot = (f, c as u8);
     }
     if faces.is_empty() {
-        out.angle_sum.push(T::zero());
-        out.angle_scale.push(T::one());
-        return PolarStatus::Isolated;
+        return (PolarStatus::Isolated, T::zero(), T::one());
     }
     let boundary = topo.is_boundary_vertex(v);
     let h = faces.len();
@@ -436,22 +477,21 @@ fn one_ring<T: Real>(
     degenerate |= theta_total <= epsilon::<T>();
     degenerate |= phi.iter().any(|&p| sigma * p >= T::pi());
     let mut theta = T::zero();
-    for (m, &w) in fan.iter().enumerate() {
+    for (m, (&w, slot)) in fan.iter().zip(ring.iter_mut()).enumerate() {
         let r = edges[m].norm();
         degenerate |= r <= T::zero();
         let (sin, cos) = theta.sin_cos();
-        out.one.push((w, Vector2::new(r * cos, r * sin)));
+        *slot = (w, Vector2::new(r * cos, r * sin));
         if m < h {
             theta += sigma * phi[m];
         }
     }
-    out.angle_sum.push(theta_total);
-    out.angle_scale.push(sigma);
-    if degenerate {
+    let status = if degenerate {
         PolarStatus::DegenerateStar
     } else {
         PolarStatus::Regular
-    }
+    };
+    (status, theta_total, sigma)
 }
 
 /// Appends the 2-ring placement of `v` (module docs) to `two`.

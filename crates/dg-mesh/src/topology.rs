@@ -8,11 +8,15 @@
 //! and one flat value array, no per-vertex allocation.
 //!
 //! # Construction
-//! Half-edges are bucketed by origin vertex with a counting sort (linear time, no hashing). The
-//! twin of `a→b` is found by scanning the (short) outgoing list of `b` for the destination `a`;
-//! the same scan counts duplicates, which reveals non-manifold edges and flipped faces. The fans
-//! are then walked vertex by vertex in parallel (rayon), each vertex writing into its own slice
-//! of the flat arrays, so the result is identical to a sequential build.
+//! Half-edges are bucketed by origin vertex with a counting sort (linear time, no hashing).
+//! Each bucket entry of vertex `a` records an outgoing half-edge `a→b` together with the
+//! origin `c` of the incoming half-edge `c→a` of the same face, so a vertex sees all its
+//! outgoing and incoming half-edges locally: the twin of `a→b` is the incoming `b→a` of the same
+//! bucket, and counting the entries to and from `b` reveals non-manifold edges and flipped
+//! faces. The fans are walked in the same buckets (the next half-edge counter-clockwise after
+//! `a→b` is `a→c`). Both passes run over blocks of vertices in parallel (rayon), each block
+//! writing its own slice of the flat arrays, so the result is identical to a sequential build.
+//! Edges are numbered in half-edge order after a prefix sum over chunk counts.
 
 use crate::{EdgeId, FaceId, MeshError, VertexId};
 use rayon::prelude::*;
