@@ -6,5 +6,6 @@ mod generators;
 mod io;
 mod polar;
 mod properties;
+mod surface_point;
 mod topology;
 mod validation;

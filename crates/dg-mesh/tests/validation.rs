@@ -171,6 +171,12 @@ fn report_contents<T: Real>() {
     assert_eq!(r.zero_area_faces, vec![FaceId(4)]);
     assert_eq!(r.near_degenerate_faces, vec![FaceId(5)]);
     assert_eq!(r.isolated_vertices, vec![VertexId(5)]);
+    assert_eq!(
+        dg_mesh::SurfacePoint::at_vertex(&mesh, VertexId(5)),
+        Err(MeshError::IsolatedVertex {
+            vertex: VertexId(5)
+        })
+    );
     assert_eq!(r.duplicate_faces, vec![[FaceId(6), FaceId(7)]]);
     assert!(!r.is_clean());
     let expected = (0.001f64).atan().to_degrees();
