@@ -202,6 +202,13 @@ fn delaunay_is_delaunay() {
 
 fn bad_parameters<T: Real>() {
     assert!(matches!(
+        generators::planar_grid::<T>(32768, 32768, T::one(), T::one()),
+        Err(MeshError::InvalidParameter {
+            name: "resolution",
+            ..
+        })
+    ));
+    assert!(matches!(
         generators::icosphere::<T>(11, T::one()),
         Err(MeshError::InvalidParameter { name: "level", .. })
     ));

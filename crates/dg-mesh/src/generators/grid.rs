@@ -1,7 +1,7 @@
 //! Generators on a rectangular parameter grid: torus, planar grid, cylinder, prism.
 
 use super::jitter::place_without_folds;
-use super::{Jitter, build, count_in, positive};
+use super::{Jitter, build, count_in, positive, total_in};
 use crate::{MeshError, TriMesh};
 use dg_core::Real;
 use std::f64::consts::TAU;
@@ -64,6 +64,7 @@ pub fn torus_with<T: Real>(
     }
     count_in("nu", nu, 3, MAX_SIDE, "at least 3 (and at most 32768)")?;
     count_in("nv", nv, 3, MAX_SIDE, "at least 3 (and at most 32768)")?;
+    total_in(nu * nv)?;
     let faces = grid_faces(nu, nv, true, true);
     let samples = jitter.samples(nu * nv)?;
     let (du, dv) = (TAU / nu as f64, TAU / nv as f64);
@@ -107,6 +108,7 @@ pub fn planar_grid_with<T: Real>(
     let h = positive("height", height)?;
     count_in("nx", nx, 2, MAX_SIDE, "at least 2 (and at most 32768)")?;
     count_in("ny", ny, 2, MAX_SIDE, "at least 2 (and at most 32768)")?;
+    total_in(nx * ny)?;
     let faces = grid_faces(nx, ny, false, false);
     let samples = jitter.samples(nx * ny)?;
     let (dx, dy) = (w / (nx - 1) as f64, h / (ny - 1) as f64);
@@ -162,6 +164,7 @@ fn lateral<T: Real>(
         MAX_SIDE,
         "at least 2 (and at most 32768)",
     )?;
+    total_in(n_around * n_layers)?;
     let faces = grid_faces(n_around, n_layers, true, false);
     let samples = jitter.samples(n_around * n_layers)?;
     let (dp, dz) = (TAU / n_around as f64, hgt / (n_layers - 1) as f64);

@@ -44,7 +44,10 @@ pub use grid::{
     cylinder, cylinder_with, planar_grid, planar_grid_with, prism, prism_with, torus, torus_with,
 };
 pub use jitter::Jitter;
-pub use sphere::{ellipsoid, ellipsoid_with, icosphere, icosphere_with, uv_sphere, uv_sphere_with};
+pub use sphere::{
+    MAX_ICOSPHERE_LEVEL, ellipsoid, ellipsoid_with, icosphere, icosphere_with, uv_sphere,
+    uv_sphere_with,
+};
 
 use crate::{MeshError, TriMesh};
 use dg_core::{Real, Vector3, lit, to_f64};
@@ -78,6 +81,23 @@ pub(crate) fn count_in(
             name,
             value: value as f64,
             expected,
+        })
+    }
+}
+
+/// Largest number of vertices a grid generator makes (`2^26`, about 67 million), so that a
+/// typo in a resolution gives an error instead of exhausting memory.
+pub const MAX_GENERATED_VERTICES: usize = 1 << 26;
+
+/// Checks the vertex count `n` of a grid generator.
+pub(crate) fn total_in(n: usize) -> Result<usize, MeshError> {
+    if n <= MAX_GENERATED_VERTICES {
+        Ok(n)
+    } else {
+        Err(MeshError::InvalidParameter {
+            name: "resolution",
+            value: n as f64,
+            expected: "at most 2^26 vertices in total",
         })
     }
 }

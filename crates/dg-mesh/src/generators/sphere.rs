@@ -1,7 +1,7 @@
 //! Spheres and ellipsoids.
 
 use super::jitter::place_without_folds;
-use super::{Jitter, build, count_in, positive};
+use super::{Jitter, build, count_in, positive, total_in};
 use crate::{MeshError, TriMesh};
 use dg_core::Real;
 use std::collections::HashMap;
@@ -229,6 +229,7 @@ pub fn uv_sphere_with<T: Real>(
     let r = positive("radius", radius)?;
     count_in("n_lon", n_lon, 3, 1 << 15, "at least 3 (and at most 32768)")?;
     count_in("n_lat", n_lat, 2, 1 << 15, "at least 2 (and at most 32768)")?;
+    total_in(n_lon * (n_lat - 1) + 2)?;
     let rings = n_lat - 1;
     let n = n_lon * rings + 2;
     let south = (n - 1) as u32;
