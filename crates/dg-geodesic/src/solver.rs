@@ -105,27 +105,47 @@ struct Barrier<T> {
 const KIND_EMIT: u8 = 0;
 const KIND_BATCH: u8 = 1;
 
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// Heap entry: the bits of a non-negative `f64` key (monotone as integers) and
+/// `vertex << 1 | kind`; ordered as a min-heap on `(key, vertex, kind)`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 struct Entry {
-    key: f64,
-    vertex: u32,
-    kind: u8,
+    key: u64,
+    tag: u32,
 }
-impl Eq for Entry {}
+impl Entry {
+    #[inline(always)]
+    fn new(key: u64, vertex: u32, kind: u8) -> Self {
+        Self {
+            key,
+            tag: (vertex << 1) | kind as u32,
+        }
+    }
+    #[inline(always)]
+    fn vertex(&self) -> u32 {
+        self.tag >> 1
+    }
+    #[inline(always)]
+    fn kind(&self) -> u8 {
+        (self.tag & 1) as u8
+    }
+}
 impl Ord for Entry {
+    #[inline(always)]
     fn cmp(&self, other: &Self) -> Ordering {
-        // min-heap on (key, vertex, kind)
-        other
-            .key
-            .total_cmp(&self.key)
-            .then_with(|| other.vertex.cmp(&self.vertex))
-            .then_with(|| other.kind.cmp(&self.kind))
+        (other.key, other.tag).cmp(&(self.key, self.tag))
     }
 }
 impl PartialOrd for Entry {
+    #[inline(always)]
     fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
         Some(self.cmp(other))
     }
+}
+
+/// Heap key of a distance: bits of the (non-negative) `f64`.
+#[inline(always)]
+fn key_of<T: Real>(d: T) -> u64 {
+    to_f64(d).max(0.0).to_bits()
 }
 
 /// A point source placed in one face: its corner weights and its position in the frame of
@@ -469,6 +489,19 @@ fn trim_pair<T: Real>(
     if !old_can_beat && !new_can_beat {
         return (true, true);
     }
+    // Both distances are 1-Lipschitz, so diff = D_old - D_new is 2-Lipschitz: if the end
+    // values are far enough from 0 compared with the overlap length, diff keeps its sign.
+    let (d_lo, d_hi) = (o_lo - n_lo, o_hi - n_hi);
+    let reach = (hi - lo + tol) * two_of::<T>();
+    if d_lo + d_hi > reach && d_lo > tol && d_hi > tol {
+        // The new window is shorter on the whole overlap.
+        let alive = !old_pending || cut_ends(old, lo, hi, &[lo, hi], &[true]);
+        return (true, alive);
+    }
+    if d_lo + d_hi < -reach && d_lo < -tol && d_hi < -tol {
+        // The old window is shorter on the whole overlap.
+        return (cut_ends(new, lo, hi, &[lo, hi], &[true]), true);
+    }
     // Break points: roots of D_new = D_old in (lo, hi).
     let (a, b) = (&*new, &*old);
     let mut pts = [lo, hi, hi, hi];
@@ -542,6 +575,11 @@ fn trim_pair<T: Real>(
     (new_alive, old_alive)
 }
 
+#[inline(always)]
+fn two_of<T: Real>() -> T {
+    T::one() + T::one()
+}
+
 /// Removes the beaten sub-intervals `bad` of the overlap `[lo, hi]` (break points `p`) that
 /// touch an end of `w`; false if all of `w` is beaten.
 #[inline]
@@ -593,7 +631,7 @@ struct Run<'a, T> {
     head: Vec<u32>,
     /// Propagated windows (only with `keep_windows`).
     kept: Vec<Window<T>>,
-    pkey: Vec<f64>,
+    pkey: Vec<u64>,
     barrier: Vec<Barrier<T>>,
     heap: BinaryHeap<Entry>,
     stats: GeodesicStats,
@@ -622,7 +660,7 @@ impl<'a, T: Real> Run<'a, T> {
             free: Vec::new(),
             head: vec![NONE; nh],
             kept: Vec::new(),
-            pkey: vec![f64::INFINITY; nv],
+            pkey: vec![u64::MAX; nv],
             barrier: vec![
                 Barrier {
                     z: T::zero(),
@@ -652,11 +690,7 @@ impl<'a, T: Real> Run<'a, T> {
                 && d < self.emitted[vi] - self.tol * self.conn.vscale[vi]
                 && d <= self.max_distance
             {
-                self.heap.push(Entry {
-                    key: to_f64(d),
-                    vertex: v,
-                    kind: KIND_EMIT,
-                });
+                self.heap.push(Entry::new(key_of(d), v, KIND_EMIT));
             }
         }
     }
@@ -676,22 +710,22 @@ impl<'a, T: Real> Run<'a, T> {
             self.emit_point(face, bary);
         }
         while let Some(e) = self.heap.pop() {
-            if e.key > to_f64(self.max_distance) {
+            if e.key > key_of(self.max_distance) {
                 break;
             }
-            let v = e.vertex as usize;
-            if e.kind == KIND_EMIT {
-                if to_f64(self.dist[v]) != e.key
+            let v = e.vertex() as usize;
+            if e.kind() == KIND_EMIT {
+                if key_of(self.dist[v]) != e.key
                     || self.dist[v] >= self.emitted[v] - self.tol * self.conn.vscale[v]
                 {
                     continue;
                 }
-                self.emit_vertex(e.vertex);
+                self.emit_vertex(e.vertex());
             } else {
                 if self.pkey[v] != e.key {
                     continue;
                 }
-                self.process_batch(e.vertex);
+                self.process_batch(e.vertex());
             }
         }
     }
@@ -940,22 +974,18 @@ impl<'a, T: Real> Run<'a, T> {
         };
         self.head[hu] = slot;
         let c = conn.opposite(h);
-        let key = to_f64(dmin);
+        let key = key_of(dmin);
         self.alive += 1;
         self.stats.peak_windows = self.stats.peak_windows.max(self.alive);
         if key < self.pkey[c as usize] {
             self.pkey[c as usize] = key;
-            self.heap.push(Entry {
-                key,
-                vertex: c,
-                kind: KIND_BATCH,
-            });
+            self.heap.push(Entry::new(key, c, KIND_BATCH));
         }
     }
 
     fn process_batch(&mut self, c: u32) {
         let conn = self.conn;
-        self.pkey[c as usize] = f64::INFINITY;
+        self.pkey[c as usize] = u64::MAX;
         self.stats.vertex_pops += 1;
         let mut scratch = std::mem::take(&mut self.scratch);
         scratch.clear();
