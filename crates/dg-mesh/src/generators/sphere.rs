@@ -5,6 +5,26 @@ use super::{Jitter, build, count_in, positive, total_in};
 use crate::{MeshError, TriMesh};
 use dg_core::Real;
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+
+/// Multiplicative hash of an edge key `(min << 32) | max` (the keys are distinct integers, so
+/// a single multiply spreads them well; SipHash would dominate the subdivision time).
+#[derive(Default)]
+struct EdgeKeyHasher(u64);
+
+impl Hasher for EdgeKeyHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0 ^ u64::from(b)).wrapping_mul(0x100_0000_01b3);
+        }
+    }
+    fn write_u64(&mut self, key: u64) {
+        self.0 = key.wrapping_mul(0x9E37_79B9_7F4A_7C15).rotate_left(29);
+    }
+}
 
 /// Points and faces before conversion to a mesh.
 type RawMesh = (Vec<[f64; 3]>, Vec<[u32; 3]>);
@@ -60,9 +80,10 @@ fn unit_icosphere(level: u32) -> RawMesh {
         [9, 8, 1],
     ];
     for _ in 0..level {
-        let mut midpoint: HashMap<(u32, u32), u32> = HashMap::with_capacity(faces.len() * 3 / 2);
+        let mut midpoint: HashMap<u64, u32, BuildHasherDefault<EdgeKeyHasher>> =
+            HashMap::with_capacity_and_hasher(faces.len() * 3 / 2, Default::default());
         let mut mid = |a: u32, b: u32, points: &mut Vec<[f64; 3]>| -> u32 {
-            let key = (a.min(b), a.max(b));
+            let key = (u64::from(a.min(b)) << 32) | u64::from(a.max(b));
             *midpoint.entry(key).or_insert_with(|| {
                 let (p, q) = (points[a as usize], points[b as usize]);
                 points.push(normalize([
