@@ -33,13 +33,12 @@ pub(crate) fn assemble_rows<T: Real, const R: usize>(
     weights: &(dyn Fn(usize) -> Option<[[T; 5]; R]> + Sync),
 ) -> SparseOperator<T> {
     let n = fit.n_vertices();
-    let offsets = fit.offsets();
     // Per-vertex weights (None for undefined rows) and entries per row.
     let w: Vec<Option<[[T; 5]; R]>> = (0..n)
         .into_par_iter()
         .with_min_len(BLOCK)
         .map(|i| {
-            if offsets[i + 1] == offsets[i] {
+            if fit.stencil_len(i) == 0 {
                 None
             } else {
                 weights(i)
@@ -49,7 +48,7 @@ pub(crate) fn assemble_rows<T: Real, const R: usize>(
     let per_row: Vec<usize> = (0..n)
         .map(|i| {
             if w[i].is_some() {
-                offsets[i + 1] - offsets[i] + 1
+                fit.stencil_len(i) + 1
             } else {
                 0
             }
@@ -84,6 +83,7 @@ pub(crate) fn assemble_rows<T: Real, const R: usize>(
     }
     jobs.into_par_iter().for_each(|(range, out_i, out_d)| {
         let mut order: Vec<(usize, usize)> = Vec::new();
+        let mut vals: Vec<T> = Vec::new();
         let mut pos = 0usize;
         for i in range {
             let Some(wi) = w[i] else { continue };
@@ -96,21 +96,20 @@ pub(crate) fn assemble_rows<T: Real, const R: usize>(
             order.sort_unstable();
             let len = order.len();
             for r in 0..R {
-                let value = |m: usize| {
-                    let c = &cols[m];
+                // Row r of W_i C_i, in stencil order; the vertex entry is minus its sum.
+                vals.clear();
+                let mut diag = T::zero();
+                for c in cols {
                     let mut acc = T::zero();
                     for k in 0..5 {
                         acc += wi[r][k] * c[k];
                     }
-                    acc
-                };
-                let mut diag = T::zero();
-                for m in 0..stencil.len() {
-                    diag += value(m);
+                    diag += acc;
+                    vals.push(acc);
                 }
                 for (slot, &(col, m)) in order.iter().enumerate() {
                     out_i[pos + slot] = col;
-                    out_d[pos + slot] = if m == usize::MAX { -diag } else { value(m) };
+                    out_d[pos + slot] = if m == usize::MAX { -diag } else { vals[m] };
                 }
                 pos += len;
             }

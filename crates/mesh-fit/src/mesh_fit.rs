@@ -37,9 +37,8 @@ pub type VertexReport = Result<FitReport, FitError>;
 pub struct MeshFit<T: Real> {
     options: FitOptions,
     polar: PolarCoordinates<T>,
-    offsets: Vec<usize>,
-    stencil: Vec<VertexId>,
-    coefficients: Vec<[T; 5]>,
+    /// Stencils and `C_i` columns, stored per block of `BLOCK` vertices as computed (no copy).
+    blocks: Vec<StencilBlock<T>>,
     quadrics: Vec<Quadric<T>>,
     reports: Vec<VertexReport>,
 }
@@ -64,6 +63,14 @@ pub struct FitSummary {
     pub max_condition: f64,
     /// Mean stencil size over fitted vertices.
     pub mean_rows: f64,
+}
+
+/// Stencils of a block of consecutive vertices: `offsets` (block length + 1) into the arrays.
+#[derive(Debug, Clone, PartialEq)]
+struct StencilBlock<T: Real> {
+    offsets: Vec<u32>,
+    stencil: Vec<VertexId>,
+    coefficients: Vec<[T; 5]>,
 }
 
 struct Block<T: Real> {
@@ -117,27 +124,28 @@ fn assemble<T: Real>(
     n: usize,
     blocks: Vec<Block<T>>,
 ) -> MeshFit<T> {
-    let total: usize = blocks.iter().map(|b| b.stencil.len()).sum();
     let mut fit = MeshFit {
         options,
         polar,
-        offsets: Vec::with_capacity(n + 1),
-        stencil: Vec::with_capacity(total),
-        coefficients: Vec::with_capacity(total),
+        blocks: Vec::with_capacity(blocks.len()),
         quadrics: Vec::with_capacity(n),
         reports: Vec::with_capacity(n),
     };
-    fit.offsets.push(0);
-    let mut at = 0;
     for b in blocks {
-        for c in &b.counts {
-            at += c;
-            fit.offsets.push(at);
+        let mut offsets = Vec::with_capacity(b.counts.len() + 1);
+        offsets.push(0u32);
+        let mut at = 0u32;
+        for &c in &b.counts {
+            at += c as u32;
+            offsets.push(at);
         }
-        fit.stencil.extend_from_slice(&b.stencil);
-        fit.coefficients.extend_from_slice(&b.coefficients);
         fit.quadrics.extend_from_slice(&b.quadrics);
         fit.reports.extend(b.reports);
+        fit.blocks.push(StencilBlock {
+            offsets,
+            stencil: b.stencil,
+            coefficients: b.coefficients,
+        });
     }
     fit
 }
@@ -199,7 +207,17 @@ pub fn fit_mesh_sequential_with<T: Real>(mesh: &TriMesh<T>, options: &FitOptions
     let polar = PolarCoordinates::compute_with(mesh, &polar_options(options, false));
     let n = mesh.n_vertices();
     let mut ws = Workspace::new();
-    let blocks = vec![fit_block(mesh, &polar, 0..n, options, &mut ws)];
+    let blocks = (0..n.div_ceil(BLOCK))
+        .map(|b| {
+            fit_block(
+                mesh,
+                &polar,
+                b * BLOCK..((b + 1) * BLOCK).min(n),
+                options,
+                &mut ws,
+            )
+        })
+        .collect();
     assemble(*options, polar, n, blocks)
 }
 
@@ -252,7 +270,9 @@ impl<T: Real> MeshFit<T> {
     /// # Panics
     /// If `v` is out of range.
     pub fn stencil(&self, v: VertexId) -> &[VertexId] {
-        &self.stencil[self.offsets[v.index()]..self.offsets[v.index() + 1]]
+        let (b, j) = (v.index() / BLOCK, v.index() % BLOCK);
+        let block = &self.blocks[b];
+        &block.stencil[block.offsets[j] as usize..block.offsets[j + 1] as usize]
     }
 
     /// The columns of `C_i` of `v`, parallel to [`stencil`](Self::stencil).
@@ -260,12 +280,14 @@ impl<T: Real> MeshFit<T> {
     /// # Panics
     /// If `v` is out of range.
     pub fn coefficients(&self, v: VertexId) -> &[[T; 5]] {
-        &self.coefficients[self.offsets[v.index()]..self.offsets[v.index() + 1]]
+        let (b, j) = (v.index() / BLOCK, v.index() % BLOCK);
+        let block = &self.blocks[b];
+        &block.coefficients[block.offsets[j] as usize..block.offsets[j + 1] as usize]
     }
 
     /// Total number of stencil entries over all vertices.
     pub fn n_stencil_entries(&self) -> usize {
-        self.stencil.len()
+        self.blocks.iter().map(|b| b.stencil.len()).sum()
     }
 
     /// Vertices whose fit failed, in increasing order.
@@ -334,11 +356,8 @@ impl<T: Real> MeshFit<T> {
                 let fi = values[i];
                 let mut d = [T::zero(); 6];
                 d[0] = fi;
-                let range = self.offsets[i]..self.offsets[i + 1];
-                for (col, w) in self.coefficients[range.clone()]
-                    .iter()
-                    .zip(&self.stencil[range])
-                {
+                let v = VertexId(i as u32);
+                for (col, w) in self.coefficients(v).iter().zip(self.stencil(v)) {
                     let df = values[w.index()] - fi;
                     for k in 0..5 {
                         d[k + 1] += col[k] * df;
@@ -373,11 +392,8 @@ impl<T: Real> MeshFit<T> {
                 let xi = values[i];
                 let mut c = [Vector3::zeros(); 6];
                 c[0] = xi;
-                let range = self.offsets[i]..self.offsets[i + 1];
-                for (col, w) in self.coefficients[range.clone()]
-                    .iter()
-                    .zip(&self.stencil[range])
-                {
+                let v = VertexId(i as u32);
+                for (col, w) in self.coefficients(v).iter().zip(self.stencil(v)) {
                     let dx = values[w.index()] - xi;
                     for k in 0..5 {
                         c[k + 1] += dx * col[k];
@@ -388,7 +404,9 @@ impl<T: Real> MeshFit<T> {
             .collect()
     }
 
-    pub(crate) fn offsets(&self) -> &[usize] {
-        &self.offsets
+    /// Number of stencil entries of vertex `i`.
+    pub(crate) fn stencil_len(&self, i: usize) -> usize {
+        let block = &self.blocks[i / BLOCK];
+        (block.offsets[i % BLOCK + 1] - block.offsets[i % BLOCK]) as usize
     }
 }
