@@ -216,7 +216,11 @@ fn sphere_section(out: &mut String) {
         out,
         "Fields: the exact geodesic distance `d` from `s = (0.3, −0.5, 0.8)/|·|` (points with \
          `d ∈ [0.35, π − 0.35]` only; exact `|∇d| = 1`, `Δd = cot d`) and the degree-3 harmonic \
-         `Y = Re (x + iy)³` (`ΔY = −12 Y`). Jittered meshes: tangent jitter 0.25 edge lengths, seed 11."
+         `Y = Re (x + iy)³` (`ΔY = −12 Y`). Jittered meshes: tangent jitter 0.25 edge lengths, seed 11. \
+         Note on the normal: on a sphere the normalised interpolated vertex normals of the linear \
+         baseline point exactly along `p̄` (the vertices are on the sphere and their normals are \
+         radial up to the fit error), so the linear normal there measures only the vertex-normal \
+         error; the torus tables are the informative comparison."
     );
     table(out, "Gaussian curvature K (exact 1)", &rows, 0, None);
     table(out, "Mean curvature H (exact 1)", &rows, 1, None);

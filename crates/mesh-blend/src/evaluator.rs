@@ -271,11 +271,14 @@ impl<'a, T: Real> SurfaceEvaluator<'a, T> {
     ) -> Result<PointEvaluation<T>, BlendError> {
         let frame = self.frame(p)?;
         let geometry = frame.geometry()?;
-        let fields = fields
-            .iter()
-            .map(|f| frame.field(f))
-            .collect::<Result<Vec<_>, _>>()?;
-        Ok(PointEvaluation { geometry, fields })
+        let mut out = Vec::with_capacity(fields.len());
+        for f in fields {
+            out.push(frame.field(f)?);
+        }
+        Ok(PointEvaluation {
+            geometry,
+            fields: out,
+        })
     }
 
     /// [`frame`](Self::frame) at every point, one result per point.
@@ -298,6 +301,10 @@ impl<'a, T: Real> SurfaceEvaluator<'a, T> {
 
     /// [`evaluate`](Self::evaluate) at every point, one result per point (a degenerate point
     /// does not stop the others).
+    ///
+    /// Points sorted by face (as [`regular_samples`](crate::regular_samples) and
+    /// [`poisson_disk_samples`](crate::poisson_disk_samples) return them) evaluate about twice
+    /// as fast as randomly ordered ones on large meshes: the corner data of a face stay in cache.
     ///
     /// # Errors
     /// [`BlendError::LengthMismatch`] (for the whole batch) if a field is not one quadratic per

@@ -75,6 +75,29 @@
 //! assert!((f.laplacian - 2.0).abs() < 1e-13);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
+//!
+//! ## The whole pipeline
+//! Polar coordinates (`dg_mesh::polar`), vertex fits (`mesh_fit`), then blending:
+//! ```
+//! use dg_mesh::{generators, polar::PolarCoordinates};
+//! use mesh_blend::{Execution, FaceCorners, Method, SurfaceEvaluator, regular_samples};
+//! let mesh = generators::icosphere::<f64>(3, 1.0)?;
+//! let polar = PolarCoordinates::compute(&mesh);
+//! let corners = FaceCorners::from_polar(&mesh, &polar)?;
+//! let fit = mesh_fit::fit_mesh(&mesh);
+//! let z: Vec<f64> = mesh.positions().iter().map(|p| p.z).collect();
+//! let field = fit.fit_field(&z);
+//! let eval = SurfaceEvaluator::try_new(&mesh, &corners, fit.quadrics(), Method::Smooth)?;
+//! let points = regular_samples(&mesh, 3)?;
+//! for r in eval.evaluate_batch(&points, &[&field], Execution::Parallel)? {
+//!     let r = r?;
+//!     assert!((r.geometry.curvature.gaussian - 1.0).abs() < 0.02);
+//!     // Δz = −2 H n_z = −2 z on the unit sphere.
+//!     let p = r.geometry.position;
+//!     assert!((r.fields[0].laplacian + 2.0 * p.z).abs() < 0.1);
+//! }
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 #![deny(missing_docs)]
 
 mod blend;

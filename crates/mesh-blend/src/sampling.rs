@@ -101,7 +101,8 @@ impl Default for PoissonOptions {
 /// Poisson disk samples and the radius they respect.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PoissonSamples<T: Real> {
-    /// The accepted points, in acceptance order.
+    /// The accepted points, sorted by face (acceptance order within a face), which is the
+    /// cache-friendly order for evaluation.
     pub points: Vec<SurfacePoint<T>>,
     /// Every pair of points is at least this far apart (3D Euclidean distance on the mesh).
     pub radius: f64,
@@ -227,6 +228,7 @@ pub fn poisson_disk_samples<T: Real>(
         }
         radius *= 0.9;
     }
+    points.sort_by_key(|p| p.face);
     Ok(PoissonSamples { points, radius })
 }
 
