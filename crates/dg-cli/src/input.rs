@@ -259,6 +259,10 @@ pub fn parse_size(text: &str) -> Result<(u32, u32), InputError> {
 }
 
 /// A quantity `dg render --quantity` can draw.
+///
+/// The field operators (`laplacian`, `hess_min`, `hess_max`) act on the field given by
+/// `--values FILE`, or on the geodesic distance named in the quantity itself:
+/// `laplacian:geodesic:V[,V...]`.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Quantity {
     /// Gaussian curvature.
@@ -267,32 +271,48 @@ pub enum Quantity {
     MeanCurvature,
     /// Exact geodesic distance from the listed vertices.
     Geodesic(Vec<u32>),
-    /// Laplacian of the field.
-    Laplacian,
-    /// Smaller eigenvalue of the covariant Hessian.
-    HessMin,
-    /// Larger eigenvalue of the covariant Hessian.
-    HessMax,
+    /// Laplacian of the field (of the distance from the listed vertices, if given).
+    Laplacian(Option<Vec<u32>>),
+    /// Smaller eigenvalue of the covariant Hessian (of the distance, if given).
+    HessMin(Option<Vec<u32>>),
+    /// Larger eigenvalue of the covariant Hessian (of the distance, if given).
+    HessMax(Option<Vec<u32>>),
+}
+
+fn list_name(v: &[u32]) -> String {
+    let list: Vec<String> = v.iter().map(u32::to_string).collect();
+    format!("geodesic:{}", list.join(","))
 }
 
 impl Quantity {
     /// The name as written on the command line.
     pub fn name(&self) -> String {
+        let op = |name: &str, src: &Option<Vec<u32>>| match src {
+            None => name.to_string(),
+            Some(v) => format!("{name}:{}", list_name(v)),
+        };
         match self {
             Quantity::GaussianCurvature => "K".into(),
             Quantity::MeanCurvature => "H".into(),
-            Quantity::Geodesic(v) => {
-                let list: Vec<String> = v.iter().map(u32::to_string).collect();
-                format!("geodesic:{}", list.join(","))
-            }
-            Quantity::Laplacian => "laplacian".into(),
-            Quantity::HessMin => "hess_min".into(),
-            Quantity::HessMax => "hess_max".into(),
+            Quantity::Geodesic(v) => list_name(v),
+            Quantity::Laplacian(s) => op("laplacian", s),
+            Quantity::HessMin(s) => op("hess_min", s),
+            Quantity::HessMax(s) => op("hess_max", s),
+        }
+    }
+
+    /// The geodesic sources that define the quantity's field, if the quantity names them.
+    pub fn geodesic_sources(&self) -> Option<&[u32]> {
+        match self {
+            Quantity::Geodesic(v) => Some(v),
+            Quantity::Laplacian(s) | Quantity::HessMin(s) | Quantity::HessMax(s) => s.as_deref(),
+            _ => None,
         }
     }
 }
 
-/// Parses a quantity name: `K`, `H`, `geodesic:V[,V...]`, `laplacian`, `hess_min`, `hess_max`.
+/// Parses a quantity name: `K`, `H`, `geodesic:V[,V...]`, and `laplacian`, `hess_min`,
+/// `hess_max`, each optionally followed by `:geodesic:V[,V...]`.
 ///
 /// # Errors
 /// [`InputError::BadValue`].
@@ -301,24 +321,36 @@ impl Quantity {
 /// use dg_cli::input::{parse_quantity, Quantity};
 /// assert_eq!(parse_quantity("geodesic:0,7")?, Quantity::Geodesic(vec![0, 7]));
 /// assert_eq!(parse_quantity("K")?, Quantity::GaussianCurvature);
+/// assert_eq!(parse_quantity("laplacian:geodesic:3")?, Quantity::Laplacian(Some(vec![3])));
 /// # Ok::<(), dg_cli::InputError>(())
 /// ```
 pub fn parse_quantity(text: &str) -> Result<Quantity, InputError> {
-    Ok(match text {
-        "K" => Quantity::GaussianCurvature,
-        "H" => Quantity::MeanCurvature,
-        "laplacian" => Quantity::Laplacian,
-        "hess_min" => Quantity::HessMin,
-        "hess_max" => Quantity::HessMax,
-        _ => match text.strip_prefix("geodesic:") {
-            Some(list) => Quantity::Geodesic(parse_vertex_list(list)?),
-            None => {
-                return Err(InputError::BadValue {
-                    expected: "one of K, H, geodesic:V[,V...], laplacian, hess_min, hess_max",
-                    found: snippet(text),
-                });
-            }
-        },
+    let bad = || InputError::BadValue {
+        expected: "one of K, H, geodesic:V[,V...], laplacian, hess_min, hess_max \
+                   (the last three optionally followed by :geodesic:V[,V...])",
+        found: snippet(text),
+    };
+    let (head, rest) = match text.split_once(':') {
+        Some((h, r)) => (h, Some(r)),
+        None => (text, None),
+    };
+    let sources = |rest: Option<&str>| -> Result<Option<Vec<u32>>, InputError> {
+        match rest {
+            None => Ok(None),
+            Some(r) => match r.strip_prefix("geodesic:") {
+                Some(list) => Ok(Some(parse_vertex_list(list)?)),
+                None => Err(bad()),
+            },
+        }
+    };
+    Ok(match (head, rest) {
+        ("K", None) => Quantity::GaussianCurvature,
+        ("H", None) => Quantity::MeanCurvature,
+        ("geodesic", Some(list)) => Quantity::Geodesic(parse_vertex_list(list)?),
+        ("laplacian", r) => Quantity::Laplacian(sources(r)?),
+        ("hess_min", r) => Quantity::HessMin(sources(r)?),
+        ("hess_max", r) => Quantity::HessMax(sources(r)?),
+        _ => return Err(bad()),
     })
 }
 
@@ -417,10 +449,21 @@ mod tests {
             "hess_min",
             "hess_max",
             "geodesic:1,2",
+            "laplacian:geodesic:4",
+            "hess_min:geodesic:1,0",
+            "hess_max",
         ] {
             assert_eq!(parse_quantity(name).unwrap().name(), name);
         }
         assert!(parse_quantity("k").is_err());
         assert!(parse_quantity("geodesic:").is_err());
+        assert!(parse_quantity("K:geodesic:1").is_err());
+        assert!(parse_quantity("laplacian:values").is_err());
+        assert_eq!(
+            parse_quantity("hess_max:geodesic:2,5")
+                .unwrap()
+                .geodesic_sources(),
+            Some(&[2, 5][..])
+        );
     }
 }

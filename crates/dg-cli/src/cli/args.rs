@@ -238,17 +238,32 @@ pub enum ColourMapArg {
 
 /// `dg render`.
 #[derive(Debug, Args)]
-#[command(group(ArgGroup::new("scalar").required(true).args(["quantity", "values"])))]
+#[command(group(ArgGroup::new("scalar").required(true).multiple(true).args(["quantity", "values"])))]
 pub struct RenderArgs {
     /// The mesh file.
     #[arg(value_name = "MESH")]
     pub mesh: PathBuf,
-    /// What to draw: K, H, geodesic:V[,V...], laplacian, hess_min or hess_max.
+    /// What to draw: K, H, geodesic:V[,V...], laplacian, hess_min or hess_max. The field
+    /// operators act on the --values field, or on a distance named in the quantity:
+    /// laplacian:geodesic:V[,V...] (likewise hess_min:..., hess_max:...).
     #[arg(long, value_name = "NAME", value_parser = quantity)]
     pub quantity: Option<Quantity>,
-    /// Draw these vertex values (one per line).
+    /// The field, one value per vertex (one per line): drawn itself without --quantity, else
+    /// the field of laplacian / hess_min / hess_max and of gradient glyphs.
     #[arg(long, value_name = "FILE")]
     pub values: Option<PathBuf>,
+    /// smooth: the blended surface and operators, drawn on the RS reconstruction (each face
+    /// split K×K, see --subdivisions); linear: the baseline (vertex estimates interpolated) on
+    /// the same tessellation of the flat faces.
+    #[arg(long, value_enum, default_value_t = Method::Smooth)]
+    pub method: Method,
+    /// Split each face K×K for drawing (default: about 150 000 triangles in all, K ≤ 12).
+    #[arg(long, value_name = "K", value_parser = clap::value_parser!(u32).range(1..=64))]
+    pub subdivisions: Option<u32>,
+    /// Number of glyphs (Poisson disk samples).
+    #[arg(long = "glyph-count", value_name = "N", default_value_t = 150,
+          value_parser = clap::value_parser!(u32).range(1..=100000))]
+    pub glyph_count: u32,
     /// Number of isolines (evenly spaced levels, at most 1000).
     #[arg(long, value_name = "N", default_value_t = 0,
           value_parser = clap::value_parser!(u16).range(0..=1000))]
@@ -289,6 +304,9 @@ pub struct DemoArgs {
         default_value = "demo-out"
     )]
     pub out: PathBuf,
+    /// Smaller meshes and pictures (for tests).
+    #[arg(long, hide = true)]
+    pub quick: bool,
 }
 
 #[cfg(test)]

@@ -30,6 +30,14 @@ pub fn read_values(path: &Path, n_vertices: usize) -> Result<Vec<f64>> {
     Ok(values)
 }
 
+/// Reads a samples file (`face,alpha,beta`); faces and weights are checked against the mesh
+/// by the caller.
+pub fn read_samples(path: &Path) -> Result<Vec<input::Sample>> {
+    let name = path.display().to_string();
+    let text = fs::read_to_string(path).with_context(|| format!("{name}: cannot read"))?;
+    input::parse_samples(&text).with_context(|| name.clone())
+}
+
 /// Where a table goes, decided before any work is done.
 #[derive(Debug)]
 pub enum TableTarget {
@@ -68,7 +76,8 @@ impl TableTarget {
         }
     }
 
-    /// Writes the table.
+    /// Writes the table (to PLY: the columns other than the positions `x,y,z`, as vertex
+    /// properties).
     pub fn write(&self, mesh: &TriMesh<f64>, names: &[&str], columns: &[&[f64]]) -> Result<()> {
         match self {
             TableTarget::Stdout => {
@@ -86,17 +95,15 @@ impl TableTarget {
             }
             TableTarget::Ply(path) => {
                 let mut options = WriteOptions::new();
+                // The positions are the vertices' own; the other columns become properties.
                 for (name, column) in names.iter().zip(columns) {
-                    options = options.scalar_f64(*name, column);
+                    if !matches!(*name, "x" | "y" | "z") {
+                        options = options.scalar_f64(*name, column);
+                    }
                 }
                 write_mesh(path, mesh, &options)?;
             }
         }
         Ok(())
     }
-}
-
-/// Positions as plain arrays (for the renderer).
-pub fn positions_f64(mesh: &TriMesh<f64>) -> Vec<[f64; 3]> {
-    mesh.positions().iter().map(|p| [p.x, p.y, p.z]).collect()
 }

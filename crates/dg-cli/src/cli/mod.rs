@@ -4,6 +4,8 @@ mod args;
 mod commands;
 mod failure;
 mod mesh_io;
+mod picture;
+mod pipeline;
 mod progress;
 
 use std::io::IsTerminal;

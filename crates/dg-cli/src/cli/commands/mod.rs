@@ -1,10 +1,15 @@
 //! One module per command.
 
+mod curvature;
+mod demo;
+mod field;
 mod geodesic;
 mod info;
+mod reconstruct;
 mod render;
+mod sample;
 
-use anyhow::{Result, bail};
+use anyhow::Result;
 
 use super::Globals;
 use super::args::Command;
@@ -15,18 +20,10 @@ pub fn run(command: Command, globals: Globals) -> Result<()> {
         Command::Info(a) => info::run(&a, globals),
         Command::Geodesic(a) => geodesic::run(&a, globals),
         Command::Render(a) => render::run(&a, globals),
-        Command::Curvature(_) => not_yet("curvature"),
-        Command::Field(_) => not_yet("field"),
-        Command::Sample(_) => not_yet("sample"),
-        Command::Reconstruct(_) => not_yet("reconstruct"),
-        Command::Demo(_) => not_yet("demo"),
+        Command::Curvature(a) => curvature::run(&a, globals),
+        Command::Field(a) => field::run(&a, globals),
+        Command::Sample(a) => sample::run(&a, globals),
+        Command::Reconstruct(a) => reconstruct::run(&a, globals),
+        Command::Demo(a) => demo::run(&a, globals),
     }
-}
-
-/// The error of a command whose numerics are not in this build yet.
-pub fn not_yet(what: &str) -> Result<()> {
-    bail!(
-        "{what} is not yet available in this build of dg (it needs the vertex fits and \
-         blending of mesh-fit and mesh-blend)"
-    )
 }

@@ -1,0 +1,197 @@
+//! What `dg render` and `dg demo` draw: a tessellation of the surface with per-vertex values
+//! and glyphs, built from the evaluators of mesh-blend, and side-by-side panels.
+
+use anyhow::{Context, Result, bail};
+use dg_cli::render::font::{cap_height, draw_text, text_width};
+use dg_cli::render::{Glyph, GlyphShape, Image, WHITE};
+use dg_core::{FieldOperators, Vector3};
+use mesh_blend::{
+    Execution, PointEvaluation, PoissonOptions, PoissonTarget, poisson_disk_samples,
+    reconstruct_mesh,
+};
+
+use super::Globals;
+use super::args::{GlyphKind, Method};
+use super::pipeline::Fitted;
+use super::progress::Progress;
+
+/// A scalar to colour the surface with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Scalar {
+    /// Gaussian curvature.
+    Gaussian,
+    /// Mean curvature.
+    Mean,
+    /// The field's value.
+    Value,
+    /// The field's Laplacian.
+    Laplacian,
+    /// The smaller Hessian eigenvalue of the field.
+    HessMin,
+    /// The larger Hessian eigenvalue of the field.
+    HessMax,
+}
+
+impl Scalar {
+    /// Whether the scalar needs a field.
+    pub fn needs_field(self) -> bool {
+        !matches!(self, Scalar::Gaussian | Scalar::Mean)
+    }
+
+    fn of(self, e: &PointEvaluation<f64>) -> f64 {
+        let f = |g: fn(&FieldOperators<f64>) -> f64| e.fields.first().map_or(f64::NAN, g);
+        match self {
+            Scalar::Gaussian => e.geometry.curvature.gaussian,
+            Scalar::Mean => e.geometry.curvature.mean,
+            Scalar::Value => f(|o| o.value),
+            Scalar::Laplacian => f(|o| o.laplacian),
+            Scalar::HessMin => f(|o| o.hessian_eigen.min),
+            Scalar::HessMax => f(|o| o.hessian_eigen.max),
+        }
+    }
+}
+
+/// What to draw.
+#[derive(Clone, Copy, Debug)]
+pub struct DrawSpec<'a> {
+    /// Evaluation method.
+    pub method: Method,
+    /// The colour-mapped scalar, if any.
+    pub scalar: Option<Scalar>,
+    /// Vertex values of the field.
+    pub field: Option<&'a [f64]>,
+    /// Subdivisions of each face.
+    pub subdivisions: usize,
+    /// Glyphs.
+    pub glyphs: Option<GlyphKind>,
+    /// Number of glyphs.
+    pub glyph_count: usize,
+}
+
+/// A tessellated surface with values and glyphs, ready for the renderer.
+#[derive(Clone, Debug, Default)]
+pub struct Drawing {
+    /// Vertex positions.
+    pub positions: Vec<[f64; 3]>,
+    /// Triangles.
+    pub triangles: Vec<[u32; 3]>,
+    /// One value per vertex (NaN where the evaluation failed).
+    pub values: Option<Vec<f64>>,
+    /// Glyphs.
+    pub glyphs: Vec<Glyph>,
+    /// Values that could not be evaluated.
+    pub failed: usize,
+}
+
+/// The default number of subdivisions: about 150 000 triangles in all, at most 12 a side
+/// (the paper's reconstruction uses ~150 triangles per face).
+pub fn auto_subdivisions(n_faces: usize) -> usize {
+    ((150_000.0 / n_faces.max(1) as f64).sqrt().floor() as usize).clamp(1, 12)
+}
+
+fn arr(v: &Vector3<f64>) -> [f64; 3] {
+    [v.x, v.y, v.z]
+}
+
+/// Builds the drawing: the RS tessellation of every face with `spec.subdivisions` placed by
+/// the evaluator of `spec.method` (blended surface, or the flat faces for the baseline), the
+/// scalar at its vertices, and glyphs at Poisson disk samples of the mesh.
+///
+/// # Errors
+/// A field operator or gradient glyphs without a field; evaluation failures of the
+/// tessellation.
+pub fn draw(fitted: &Fitted, spec: &DrawSpec, globals: Globals) -> Result<Drawing> {
+    let needs_field =
+        spec.scalar.is_some_and(Scalar::needs_field) || spec.glyphs == Some(GlyphKind::Gradient);
+    if needs_field && spec.field.is_none() {
+        bail!("this picture needs a field: give --values FILE or a geodesic source");
+    }
+    let eval = fitted.evaluator(spec.method)?;
+    let field = spec.field.map(|v| fitted.field(v));
+    let fields: Vec<&[dg_core::QuadraticField<f64>]> = field.iter().map(Vec::as_slice).collect();
+    let rec = Progress::spin(globals, "tessellating", || {
+        reconstruct_mesh(&eval, spec.subdivisions)
+    })
+    .context("cannot tessellate the surface")?;
+    let mut drawing = Drawing {
+        positions: rec.mesh.positions().iter().map(arr).collect(),
+        triangles: rec.mesh.faces().to_vec(),
+        ..Drawing::default()
+    };
+    if let Some(scalar) = spec.scalar {
+        let evaluations = Progress::spin(globals, "evaluating", || {
+            eval.evaluate_batch(&rec.samples, &fields, Execution::Parallel)
+        })?;
+        let values: Vec<f64> = evaluations
+            .iter()
+            .map(|e| e.as_ref().map_or(f64::NAN, |e| scalar.of(e)))
+            .collect();
+        drawing.failed = values.iter().filter(|v| !v.is_finite()).count();
+        drawing.values = Some(values);
+    }
+    if let Some(kind) = spec.glyphs {
+        let options = PoissonOptions {
+            target: PoissonTarget::Count(spec.glyph_count),
+            seed: 1,
+            ..PoissonOptions::default()
+        };
+        let samples =
+            poisson_disk_samples(fitted.mesh, &options).context("cannot place the glyphs")?;
+        let gf: Vec<&[dg_core::QuadraticField<f64>]> = match kind {
+            GlyphKind::Metric => Vec::new(),
+            GlyphKind::Gradient => fields.clone(),
+        };
+        let evaluations = eval.evaluate_batch(&samples.points, &gf, Execution::Parallel)?;
+        let ok: Vec<&PointEvaluation<f64>> = evaluations.iter().flatten().collect();
+        let length = 0.45 * samples.radius;
+        drawing.glyphs = match kind {
+            GlyphKind::Metric => ok
+                .iter()
+                .map(|e| {
+                    let [a, b] = e.geometry.metric.axes;
+                    Glyph {
+                        anchor: arr(&e.geometry.position),
+                        shape: GlyphShape::Cross([arr(&(a * length)), arr(&(b * length))]),
+                    }
+                })
+                .collect(),
+            GlyphKind::Gradient => {
+                let max = ok
+                    .iter()
+                    .map(|e| e.fields[0].gradient.norm())
+                    .filter(|x| x.is_finite())
+                    .fold(0.0, f64::max);
+                let scale = if max > 0.0 { 2.0 * length / max } else { 0.0 };
+                ok.iter()
+                    .map(|e| Glyph {
+                        anchor: arr(&e.geometry.position),
+                        shape: GlyphShape::Arrow(arr(&(e.fields[0].gradient * scale))),
+                    })
+                    .collect()
+            }
+        };
+    }
+    Ok(drawing)
+}
+
+/// Places pictures side by side, each with a title above it.
+pub fn side_by_side(panels: &[(String, Image)]) -> Image {
+    let scale = 2;
+    let title = cap_height(scale) + 12;
+    let width: u32 = panels.iter().map(|(_, i)| i.width()).sum();
+    let height = panels.iter().map(|(_, i)| i.height()).max().unwrap_or(1) + title;
+    let mut out = Image::new(width.max(1), height, WHITE);
+    let mut x0 = 0;
+    for (name, image) in panels {
+        let tx =
+            i64::from(x0) + (i64::from(image.width()) - i64::from(text_width(name, scale))) / 2;
+        draw_text(&mut out, name, tx.max(0), 6, scale, [20, 20, 20]);
+        for y in 0..image.height() {
+            for x in 0..image.width() {
+                out.set_pixel(i64::from(x0 + x), i64::from(y + title), image.pixel(x, y));
+            }
+        }
+        x0 += image.width();
+    }
+    out
+}
