@@ -343,7 +343,8 @@ impl<T: Real> MeshFit<T> {
     /// Fits one scalar field given by its vertex values: at vertex `i` the
     /// [`QuadraticField`] with constant coefficient `f_i` and the others `C_i (f_m − f_i)_m`,
     /// in the same domain as the geometry quadric (in parallel). A failed vertex gets the
-    /// constant field `f_i`.
+    /// constant field `f_i`. Non-finite values propagate to the fields of the vertices whose
+    /// stencil contains them ([`MeshFit::vertex_field_operators`] reports those vertices).
     ///
     /// # Panics
     /// If `values.len()` differs from the number of vertices (a contract breach).

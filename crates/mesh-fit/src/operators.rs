@@ -81,9 +81,24 @@ impl<T: Real> MeshFit<T> {
     ///
     /// # Panics
     /// If `values.len()` differs from the number of vertices.
+    ///
+    /// A vertex whose fitted field is not finite (a non-finite value in its stencil) gets
+    /// [`FitError::NonFinite`].
     pub fn vertex_field_operators(&self, values: &[T]) -> Vec<Result<FieldOperators<T>, FitError>> {
         let fields = self.fit_field(values);
-        self.map_vertices(|g, i| g.field_operators(&fields[i].field_jet(T::zero(), T::zero())))
+        self.map_vertices(|g, i| {
+            let jet = fields[i].field_jet(T::zero(), T::zero());
+            if jet.is_finite() {
+                Ok(g.field_operators(&jet))
+            } else {
+                Err(FitError::NonFinite {
+                    vertex: VertexId(i as u32),
+                })
+            }
+        })
+        .into_iter()
+        .map(|r| r.and_then(|x| x))
+        .collect()
     }
 
     fn map_vertices<X: Send>(

@@ -153,3 +153,24 @@ for_each_real!(global {
         assert!(fit.fitting_matrix().data().iter().all(|x| x.is_finite()));
     }
 });
+
+#[test]
+fn non_finite_field_values_are_reported_not_returned() {
+    let mesh = generators::icosphere::<f64>(2, 1.0).unwrap();
+    let fit = fit_mesh(&mesh);
+    let mut values: Vec<f64> = mesh.positions().iter().map(|p| p.z).collect();
+    values[7] = f64::NAN;
+    let ops = fit.vertex_field_operators(&values);
+    assert!(matches!(ops[7], Err(FitError::NonFinite { .. })));
+    for (i, op) in ops.iter().enumerate() {
+        match op {
+            Ok(op) => assert!(
+                op.laplacian.is_finite() && op.gradient.iter().all(|x| x.is_finite()),
+                "vertex {i}"
+            ),
+            Err(e) => assert!(matches!(e, FitError::NonFinite { .. }), "vertex {i}: {e}"),
+        }
+    }
+    // The vertices away from vertex 7 are unaffected.
+    assert!(ops.iter().filter(|o| o.is_ok()).count() > mesh.n_vertices() / 2);
+}
