@@ -69,6 +69,30 @@ fn reconstruction_is_a_welded_closed_mesh<T: Real>() {
     assert!(blended < flat / 5.0);
 }
 
+fn flat_reconstruction_is_the_regular_tessellation<T: Real>() {
+    let mesh = generators::planar_delaunay::<T>(60, 2, lit(1.0), lit(1.0)).unwrap();
+    let setup = Setup::new(mesh);
+    let eval = setup.evaluator(Method::Smooth);
+    let rec = reconstruct_mesh(&eval, 3).unwrap();
+    let topo = rec.mesh.topology();
+    assert_eq!(
+        topo.euler_characteristic(),
+        setup.mesh.topology().euler_characteristic()
+    );
+    assert_eq!(topo.boundary_loops().len(), 1);
+    let (v, e, f) = (
+        setup.mesh.n_vertices(),
+        setup.mesh.topology().n_edges(),
+        setup.mesh.n_faces(),
+    );
+    assert_eq!(rec.mesh.n_vertices(), v + 2 * e + f);
+    for (p, s) in rec.mesh.positions().iter().zip(&rec.samples) {
+        assert!(
+            (v64(p) - v64(&s.position(&setup.mesh))).norm() <= crate::support::tol::roundoff::<T>()
+        );
+    }
+}
+
 fn poisson_samples_respect_the_radius<T: Real>() {
     let mesh = generators::icosphere::<T>(2, lit(1.0)).unwrap();
     let opts = PoissonOptions {
@@ -78,6 +102,10 @@ fn poisson_samples_respect_the_radius<T: Real>() {
     };
     let s = poisson_disk_samples(&mesh, &opts).unwrap();
     assert_eq!(s.points.len(), 300);
+    assert!(
+        s.points.windows(2).all(|w| w[0].face <= w[1].face),
+        "sorted by face"
+    );
     assert_eq!(s, poisson_disk_samples(&mesh, &opts).unwrap());
     let other = poisson_disk_samples(&mesh, &PoissonOptions { seed: 12, ..opts }).unwrap();
     assert_ne!(s.points, other.points);
@@ -133,5 +161,6 @@ fn poisson_samples_respect_the_radius<T: Real>() {
 real_tests!(
     regular_sampling_covers_every_face,
     reconstruction_is_a_welded_closed_mesh,
+    flat_reconstruction_is_the_regular_tessellation,
     poisson_samples_respect_the_radius
 );
