@@ -1,7 +1,7 @@
 //! Exact geodesic distance benchmarks: single source to every vertex.
 //!
 //! `geodesic/icosphere/<V>` on generated unit icospheres (levels 7 and 8: 163842 and 655362
-//! vertices; level 8 takes about a minute per solve) and `geodesic/bunny_70k/35342` on the
+//! vertices; level 8 takes minutes per solve and only runs with `DG_BENCH_LARGE=1`) and `geodesic/bunny_70k/35342` on the
 //! shared Stanford bunny (source: vertex 4870, the top of the head) when the shared data is
 //! present. Solver construction (`geodesic_build/...`) is timed separately.
 
@@ -66,7 +66,15 @@ fn geodesic(c: &mut Criterion) {
         Some(bunny) => bench_mesh(c, "bunny_70k", &bunny, 4870, 10),
         None => println!("skipping geodesic/bunny_70k: {} not found", data.display()),
     }
+    let large = std::env::var_os("DG_BENCH_LARGE").is_some();
     for level in [7, 8] {
+        if level == 8 && !large {
+            println!(
+                "skipping geodesic/icosphere/655362 (about 250 M windows, minutes per solve): \
+                 set DG_BENCH_LARGE=1 to run it"
+            );
+            continue;
+        }
         let mesh = dg_mesh::generators::icosphere::<f64>(level, 1.0).expect("icosphere");
         bench_mesh(c, "icosphere", &mesh, 0, 10);
     }
