@@ -130,3 +130,33 @@ fn position_laplacian_is_minus_two_h_n() {
         assert!((lx + p * 2.0).norm() < 1e-2, "vertex {i}: {lx:?}");
     }
 }
+
+/// The sparse gradient of `z` on the unit sphere converges to `e_z − (e_z·n) n` at order 2.
+#[test]
+fn sparse_gradient_converges_on_the_sphere() {
+    let (mut h, mut e) = (vec![], vec![]);
+    for level in 2..=5 {
+        let mesh = generators::icosphere::<f64>(level, 1.0).unwrap();
+        let grad = fit_mesh(&mesh).gradient_matrix();
+        assert!(grad.undefined.is_empty());
+        let z: Vec<f64> = mesh.positions().iter().map(|p| p.z).collect();
+        let g = sparse_mul_vec(&grad.matrix, &z);
+        let mut err = 0.0f64;
+        for (i, p) in mesh.positions().iter().enumerate() {
+            let exact = Vector3::z() - p * p.z;
+            let got = Vector3::new(g[3 * i], g[3 * i + 1], g[3 * i + 2]);
+            err = err.max((got - exact).norm());
+        }
+        h.push(mesh.mean_edge_length());
+        e.push(err);
+    }
+    let o = orders(&h, &e);
+    println!("sparse gradient of z: max errors {e:?}, orders {o:.2?}");
+    for k in 1..e.len() {
+        assert!(e[k] < e[k - 1], "error grew: {e:?}");
+    }
+    assert!(
+        o.iter().sum::<f64>() / o.len() as f64 >= 1.5,
+        "orders {o:?}"
+    );
+}
