@@ -46,13 +46,17 @@ pub(crate) fn corner_map<T: Real>(
 ) -> Option<AffineMap2<T>> {
     let jet = quadric.jet(p_tilde.x, p_tilde.y);
     let (xs, xt) = (jet.x_s, jet.x_t);
+    // G = [[E, F], [F, G]], det G = |x_s × x_t|²; regular when |x_s × x_t| > 16 ε |x_s| |x_t|
+    // (the test of `JetGeometry::try_new`, squared).
+    let (e, f, g) = (xs.dot(&xs), xs.dot(&xt), xt.dot(&xt));
     let cross = xs.cross(&xt);
-    let area = cross.norm();
-    let regular = area > lit::<T>(16.0) * epsilon::<T>() * xs.norm() * xt.norm();
-    if !(regular && area.is_finite()) {
+    let det = cross.norm_squared();
+    let bound = lit::<T>(16.0) * epsilon::<T>();
+    let regular = det > bound * bound * e * g;
+    if !(regular && det.is_finite()) {
         return None;
     }
-    let normal = cross / area;
+    let normal = cross / det.sqrt();
     let image = xs * dir.x + xt * dir.y;
     let len = image.norm();
     if !(len > T::zero() && len.is_finite()) {
@@ -60,9 +64,7 @@ pub(crate) fn corner_map<T: Real>(
     }
     let e0p = image / len;
     let e1p = normal.cross(&e0p);
-    // J⁺ v = G⁻¹ Jᵀ v with G = [[E, F], [F, G]], det G = |x_s × x_t|².
-    let (e, f, g) = (xs.dot(&xs), xs.dot(&xt), xt.dot(&xt));
-    let det = area * area;
+    // J⁺ v = G⁻¹ Jᵀ v.
     let pull = |v: &Vector3<T>| {
         let (a, b) = (xs.dot(v), xt.dot(v));
         Vector2::new((g * a - f * b) / det, (e * b - f * a) / det)

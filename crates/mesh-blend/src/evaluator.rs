@@ -34,12 +34,13 @@ pub enum Execution {
 
 /// The per-point work of either method, done once and reused for the geometry and any number of
 /// fields.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum PointFrame<T: Real> {
     /// The blended patch.
     Smooth(BlendedPoint<T>),
-    /// The linear baseline.
-    Linear(LinearPoint<T>),
+    /// The linear baseline (boxed: it carries three vertex estimates, and keeping the enum
+    /// small makes the blended path cheaper to move around).
+    Linear(Box<LinearPoint<T>>),
 }
 
 impl<T: Real> PointFrame<T> {
@@ -223,7 +224,7 @@ impl<'a, T: Real> SurfaceEvaluator<'a, T> {
                     positions,
                     estimates.map(|e| e.expect("filled above")),
                 )
-                .map(PointFrame::Linear)
+                .map(|p| PointFrame::Linear(Box::new(p)))
             }
         }
     }
