@@ -159,3 +159,41 @@ pub fn parse_csv(text: &str, header: &str) -> Vec<Vec<f64>> {
 pub fn round_off(scale: f64) -> f64 {
     1e3 * f64::EPSILON * scale.max(1.0)
 }
+
+/// Round-off of a `k`-th derivative estimated from O(1) data at spacing `h` in `f64`: the
+/// fits divide by `h` once per derivative.
+pub fn derivative_round_off(k: i32, h: f64) -> f64 {
+    1e3 * f64::EPSILON / h.powi(k)
+}
+
+/// Discretisation tolerance of a relative curvature error of the quadric fits on a smooth
+/// surface: `(h / R)²` for mean edge length `h` and radius of curvature `R` (the fits
+/// converge at second order).
+pub fn discretisation(h: f64, radius: f64) -> f64 {
+    (h / radius).powi(2)
+}
+
+/// A generated icosphere of `level` and `radius`, written as OBJ; returns the path, positions,
+/// faces and mean edge length.
+pub fn icosphere_file(
+    dir: &Path,
+    level: u32,
+    radius: f64,
+) -> (PathBuf, Vec<[f64; 3]>, Vec<[u32; 3]>, f64) {
+    let mesh = dg_mesh::generators::icosphere::<f64>(level, radius).unwrap();
+    let p: Vec<[f64; 3]> = mesh.positions().iter().map(|v| [v.x, v.y, v.z]).collect();
+    let f = mesh.faces().to_vec();
+    let path = write_obj(dir, "sphere.obj", &p, &f);
+    (path, p, f, mesh.mean_edge_length())
+}
+
+/// Decodes a PNG into (width, height, RGB bytes).
+pub fn decode_png(path: &Path) -> (u32, u32, Vec<u8>) {
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    buf.truncate(info.buffer_size());
+    assert_eq!(info.color_type, png::ColorType::Rgb);
+    (info.width, info.height, buf)
+}

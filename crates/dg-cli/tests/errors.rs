@@ -110,37 +110,146 @@ fn every_file_of_the_malformed_corpus_is_a_one_line_input_error() {
         let name = path.file_name().unwrap().to_str().unwrap().to_string();
         bad_input(&dg(&["info", s(&path)]), &[&name]);
         bad_input(&dg(&["geodesic", s(&path), "--source", "0"]), &[&name]);
+        bad_input(&dg(&["curvature", s(&path)]), &[&name]);
         checked += 1;
     }
     assert!(checked >= 20, "only {checked} corpus files");
 }
 
 #[test]
-fn commands_without_numerics_yet_say_so() {
+fn bad_samples_and_values_are_one_line_input_errors() {
     let dir = tempfile::tempdir().unwrap();
     let (p, f) = grid(2);
     let mesh = write_obj(dir.path(), "grid.obj", &p, &f);
     let m = s(&mesh);
+    let missing = dir.path().join("none.csv");
+    bad_input(&dg(&["curvature", m, "--at", s(&missing)]), &["none.csv"]);
+    let header = write_text(dir.path(), "h.csv", "f,a,b\n0,0,0\n");
+    bad_input(
+        &dg(&["curvature", m, "--at", s(&header)]),
+        &["h.csv", "line 1"],
+    );
+    let face = write_text(
+        dir.path(),
+        "face.csv",
+        "face,alpha,beta\n0,0.1,0.1\n8,0,0\n",
+    );
+    bad_input(
+        &dg(&["curvature", m, "--at", s(&face)]),
+        &["face.csv", "sample 2", "8"],
+    );
+    let weights = write_text(dir.path(), "w.csv", "face,alpha,beta\n0,0.9,0.9\n");
+    bad_input(
+        &dg(&["field", m, "--geodesic", "0", "--at", s(&weights)]),
+        &["w.csv", "sample 1"],
+    );
+    let junk = write_text(dir.path(), "junk.csv", "face,alpha,beta\n0,zero,0\n");
+    bad_input(
+        &dg(&["field", m, "--geodesic", "0", "--at", s(&junk)]),
+        &["junk.csv", "line 2"],
+    );
+    let short = write_text(dir.path(), "short.txt", "1\n2\n");
+    bad_input(
+        &dg(&["field", m, "--values", s(&short)]),
+        &["short.txt", "9 vertices"],
+    );
+    bad_input(&dg(&["field", m, "--geodesic", "9"]), &["grid.obj", "9"]);
     let values = write_text(dir.path(), "v.txt", &"1\n".repeat(9));
-    let samples = dir.path().join("s.csv");
+    let nowhere = dir.path().join("no/such/out.csv");
+    bad_input(
+        &dg(&["field", m, "--values", s(&values), "-o", s(&nowhere)]),
+        &["out.csv"],
+    );
+    bad_input(
+        &dg(&[
+            "reconstruct",
+            m,
+            "--subdivisions",
+            "2",
+            "-o",
+            s(&dir.path().join("no/r.ply")),
+        ]),
+        &["r.ply"],
+    );
+    let garbage = write_text(dir.path(), "g.obj", "v 0 0 zero\nf 1 2 3\n");
     for args in [
-        vec!["curvature", m],
-        vec!["field", m, "--values", s(&values)],
-        vec!["sample", m, "--regular", "2", "-o", s(&samples)],
-        vec!["reconstruct", m, "--subdivisions", "2", "-o", "r.ply"],
-        vec!["render", m, "--quantity", "K", "-o", "k.png"],
+        vec!["curvature", s(&garbage)],
+        vec!["field", s(&garbage), "--geodesic", "0"],
+        vec!["sample", s(&garbage), "--regular", "2", "-o", "-"],
         vec![
-            "render",
+            "reconstruct",
+            s(&garbage),
+            "--subdivisions",
+            "2",
+            "-o",
+            "r.ply",
+        ],
+        vec!["render", s(&garbage), "--quantity", "K", "-o", "k.png"],
+    ] {
+        bad_input(&dg(&args), &["g.obj", "line 1"]);
+    }
+}
+
+#[test]
+fn options_that_do_not_fit_together_are_usage_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let (p, f) = grid(2);
+    let mesh = write_obj(dir.path(), "grid.obj", &p, &f);
+    let m = s(&mesh);
+    let samples = write_text(dir.path(), "s.csv", "face,alpha,beta\n0,0.2,0.2\n");
+    let values = write_text(dir.path(), "v.txt", &"1\n".repeat(9));
+    let png = dir.path().join("x.png");
+    for args in [
+        // Sample values cannot go into a PLY of the mesh.
+        vec!["curvature", m, "--at", s(&samples), "-o", "c.ply"],
+        vec![
+            "field",
             m,
             "--values",
             s(&values),
+            "--at",
+            s(&samples),
+            "-o",
+            "f.ply",
+        ],
+        vec!["curvature", m, "-o", "c.obj"],
+        vec!["sample", m, "--poisson", "3", "-o", "s.ply"],
+        vec!["sample", m, "--regular", "1025", "-o", "s.csv"],
+        // Field operators need a field.
+        vec!["render", m, "--quantity", "laplacian", "-o", s(&png)],
+        vec![
+            "render",
+            m,
+            "--quantity",
+            "K",
             "--glyphs",
             "gradient",
             "-o",
-            "k.png",
+            s(&png),
         ],
-        vec!["demo", "-o", s(dir.path())],
+        // Two fields.
+        vec![
+            "render",
+            m,
+            "--quantity",
+            "hess_min:geodesic:0",
+            "--values",
+            s(&values),
+            "-o",
+            s(&png),
+        ],
+        vec![
+            "render",
+            m,
+            "--quantity",
+            "K",
+            "--subdivisions",
+            "0",
+            "-o",
+            s(&png),
+        ],
     ] {
-        bad_input(&dg(&args), &["not yet available"]);
+        bad_usage(&dg(&args));
     }
+    assert!(!png.exists());
 }

@@ -1,8 +1,12 @@
-//! End-to-end tests of the `dg` binary: every implemented command on generated meshes, the
+//! End-to-end tests of the `dg` binary: every command on generated meshes, the
 //! output formats and column contracts, and the exit codes and one-line messages of errors.
 
 mod common;
+mod curvature;
+mod demo;
 mod errors;
+mod field;
 mod geodesic;
 mod info;
 mod render;
+mod sample;

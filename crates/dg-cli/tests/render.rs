@@ -217,3 +217,90 @@ fn view_range_colour_map_and_up_options_are_honoured() {
     ]));
     assert_eq!(decode(&b).2, pa);
 }
+
+fn dark_pixels(rgb: &[u8]) -> usize {
+    rgb.chunks(3).filter(|p| p.iter().all(|&c| c < 40)).count()
+}
+
+#[test]
+fn curvature_and_field_operators_render_with_both_methods() {
+    let dir = tempfile::tempdir().unwrap();
+    let (mesh, _, _, _) = icosphere_file(dir.path(), 2, 1.0);
+    for (quantity, method) in [
+        ("K", "smooth"),
+        ("H", "linear"),
+        ("laplacian:geodesic:0", "smooth"),
+        ("hess_min:geodesic:0,5", "linear"),
+        ("hess_max:geodesic:3", "smooth"),
+    ] {
+        let png = dir.path().join("q.png");
+        ok(&dg(&[
+            "render",
+            s(&mesh),
+            "--quantity",
+            quantity,
+            "--method",
+            method,
+            "--subdivisions",
+            "3",
+            "--size",
+            "240x180",
+            "-o",
+            s(&png),
+        ]));
+        let (w, h, rgb) = decode(&png);
+        assert_eq!((w, h), (240, 180));
+        assert!(rgb.chunks(3).filter(|p| *p != [255, 255, 255]).count() > 5000);
+    }
+    // A field from a file with --quantity laplacian.
+    let p = dg_mesh::io::read_mesh::<f64>(&mesh).unwrap().mesh;
+    let values: String = p.positions().iter().map(|v| format!("{}\n", v.z)).collect();
+    let values = write_text(dir.path(), "z.txt", &values);
+    let png = dir.path().join("lz.png");
+    ok(&dg(&[
+        "render",
+        s(&mesh),
+        "--quantity",
+        "laplacian",
+        "--values",
+        s(&values),
+        "--subdivisions",
+        "2",
+        "--size",
+        "200x150",
+        "-o",
+        s(&png),
+    ]));
+    assert_eq!(decode(&png).0, 200);
+}
+
+#[test]
+fn glyphs_add_ink_on_top_of_the_surface() {
+    let dir = tempfile::tempdir().unwrap();
+    let (mesh, _, _, _) = icosphere_file(dir.path(), 2, 1.0);
+    let render = |extra: &[&str], name: &str| {
+        let png = dir.path().join(name);
+        let mut args = vec![
+            "render",
+            s(&mesh),
+            "--quantity",
+            "geodesic:0",
+            "--subdivisions",
+            "2",
+            "--size",
+            "320x240",
+            "-o",
+            s(&png),
+        ];
+        args.extend_from_slice(extra);
+        ok(&dg(&args));
+        decode(&png).2
+    };
+    let plain = render(&[], "plain.png");
+    let metric = render(&["--glyphs", "metric", "--glyph-count", "60"], "m.png");
+    let gradient = render(&["--glyphs", "gradient"], "g.png");
+    let base = dark_pixels(&plain);
+    assert!(dark_pixels(&metric) > base + 200, "metric crosses drawn");
+    assert!(dark_pixels(&gradient) > base + 200, "gradient arrows drawn");
+    assert_ne!(metric, gradient);
+}

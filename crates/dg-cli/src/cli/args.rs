@@ -145,8 +145,8 @@ pub struct SampleArgs {
     /// The mesh file.
     #[arg(value_name = "MESH")]
     pub mesh: PathBuf,
-    /// The regular pattern of each triangle split K×K.
-    #[arg(long, value_name = "K", value_parser = clap::value_parser!(u32).range(1..))]
+    /// The regular pattern of each triangle split K×K (K ≤ 1024).
+    #[arg(long, value_name = "K", value_parser = clap::value_parser!(u32).range(1..=1024))]
     pub regular: Option<u32>,
     /// N random points, uniform by area.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]

@@ -39,6 +39,10 @@ use raster::{DepthTest, Frame, LineLayer, NO_FACE, ScreenPoint};
 pub const MAX_IMAGE_SIDE: u32 = 8192;
 /// Largest supported number of pixels (4096 × 4096): the buffers take about 27 bytes a pixel.
 pub const MAX_PIXELS: u64 = 1 << 24;
+/// Relative size below which a value of the other sign counts as round-off when the colour map
+/// is chosen automatically: `1e-9` of the largest magnitude (far above `f64` rounding of
+/// computed fields, far below any meaningful signed value).
+pub const SIGN_NOISE: f64 = 1e-9;
 /// Largest supported number of isolines.
 pub const MAX_ISOLINES: usize = 1000;
 
@@ -90,7 +94,8 @@ pub struct Scene<'a> {
 /// How to choose the colour map.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum ColourMapChoice {
-    /// Diverging if the value range contains both signs, sequential otherwise.
+    /// Diverging if the value range contains both signs (beyond a relative round-off of
+    /// [`SIGN_NOISE`] of the largest magnitude), sequential otherwise.
     #[default]
     Auto,
     /// Always the sequential map.
@@ -221,10 +226,13 @@ fn choose_mapping(values: &[f64], options: &RenderOptions) -> Result<Mapping, Re
             }
         }
     };
+    // Both signs beyond round-off: a field that is 0 at one end of its range and computed with
+    // a rounding error of 1e-17 there is still one-signed.
+    let noise = SIGN_NOISE * lo.abs().max(hi.abs());
     let map = match options.colour_map {
         ColourMapChoice::Sequential => ColourMap::Sequential,
         ColourMapChoice::Diverging => ColourMap::Diverging,
-        ColourMapChoice::Auto if lo < 0.0 && hi > 0.0 => ColourMap::Diverging,
+        ColourMapChoice::Auto if lo < -noise && hi > noise => ColourMap::Diverging,
         ColourMapChoice::Auto => ColourMap::Sequential,
     };
     Ok(match map {

@@ -596,3 +596,27 @@ fn constant_fields_and_tiny_images_still_render() {
         assert_eq!((r.image.width(), r.image.height()), (w, h));
     }
 }
+
+#[test]
+fn automatic_colour_map_ignores_round_off_of_the_other_sign() {
+    let (pos, tri) = grid(1, |_, _| 0.0);
+    let pick = |values: &[f64]| {
+        let scene = Scene {
+            positions: &pos,
+            triangles: &tri,
+            values: Values::PerVertex(values),
+            glyphs: &[],
+        };
+        render(&scene, &flat_options()).unwrap().report.colour_map
+    };
+    let tiny = -f64::EPSILON * 1e-3;
+    assert_eq!(pick(&[tiny, 0.5, 1.0, 0.2]), Some(ColourMap::Sequential));
+    assert_eq!(
+        pick(&[-SIGN_NOISE * 10.0, 0.5, 1.0, 0.2]),
+        Some(ColourMap::Diverging)
+    );
+    assert_eq!(
+        pick(&[-1.0, -0.5, -SIGN_NOISE * 1e-3, -0.2]),
+        Some(ColourMap::Sequential)
+    );
+}
