@@ -306,6 +306,36 @@ impl<T: Real> GeodesicSolver<T> {
     }
 }
 
+impl<T: Real> GeodesicSolver<T> {
+    /// Runs independent queries in parallel (rayon), one field per query; the results are
+    /// identical to calling [`GeodesicSolver::solve`] on each query in turn.
+    ///
+    /// # Errors
+    /// Per query, as [`GeodesicSolver::solve`].
+    ///
+    /// # Example
+    /// ```
+    /// use dg_geodesic::{GeodesicOptions, GeodesicSolver, GeodesicSource};
+    /// use dg_mesh::VertexId;
+    /// let mesh = dg_mesh::generators::icosphere::<f64>(2, 1.0)?;
+    /// let solver = GeodesicSolver::new(&mesh);
+    /// let queries: Vec<Vec<GeodesicSource<f64>>> =
+    ///     (0..4).map(|v| vec![GeodesicSource::Vertex(VertexId(v))]).collect();
+    /// let fields = solver.solve_many(&queries, &GeodesicOptions::default());
+    /// let one = solver.solve(&queries[2], &GeodesicOptions::default())?;
+    /// assert_eq!(fields[2].as_ref().unwrap().distances(), one.distances());
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn solve_many(
+        &self,
+        queries: &[Vec<GeodesicSource<T>>],
+        options: &GeodesicOptions<T>,
+    ) -> Vec<Result<GeodesicField<T>, GeodesicError>> {
+        use rayon::prelude::*;
+        queries.par_iter().map(|q| self.solve(q, options)).collect()
+    }
+}
+
 fn validate_bary<T: Real>(
     conn: &Connectivity<T>,
     face: usize,

@@ -288,6 +288,22 @@ macro_rules! property_tests {
             }
 
             #[test]
+            fn parallel_queries_equal_sequential_ones() {
+                let mesh = bumpy_torus();
+                let solver = GeodesicSolver::new(&mesh);
+                let queries: Vec<Vec<GeodesicSource<T>>> = [0usize, 50, 120, 200]
+                    .iter()
+                    .map(|&v| vec![vsrc(v)])
+                    .collect();
+                let options = GeodesicOptions::default();
+                let par = solver.solve_many(&queries, &options);
+                for (q, r) in queries.iter().zip(&par) {
+                    let seq = solver.solve(q, &options).unwrap();
+                    assert_eq!(r.as_ref().unwrap().distances(), seq.distances());
+                }
+            }
+
+            #[test]
             fn other_components_are_unreachable() {
                 let a = icosphere_with::<T>(1, lit(1.0), &Jitter::none()).unwrap();
                 let mut p: Vec<Vector3<T>> = a.positions().to_vec();
