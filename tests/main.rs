@@ -1,1 +1,5 @@
-//! pipeline tests
+//! Cross-crate tests of the whole pipeline: mesh → geodesics → fit → blend → operators.
+
+mod distance_field;
+mod file_round_trip;
+mod reconstruction;

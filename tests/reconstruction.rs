@@ -1,0 +1,48 @@
+//! The reconstructed fine mesh (paper Fig. 2) of a coarse sphere lies on the sphere far better
+//! than the coarse mesh does, and is a valid closed mesh of the same topology.
+
+use dg_mesh::generators;
+use dg_mesh::polar::PolarCoordinates;
+use mesh_blend::{FaceCorners, Method, SurfaceEvaluator, reconstruct_mesh};
+
+fn max_radial_error(positions: &[dg_core::Vector3<f64>]) -> f64 {
+    positions
+        .iter()
+        .map(|p| (p.norm() - 1.0).abs())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn reconstruction_of_a_coarse_sphere() {
+    let mut previous = f64::INFINITY;
+    for level in [1u32, 2, 3] {
+        let mesh = generators::icosphere::<f64>(level, 1.0).unwrap();
+        let polar = PolarCoordinates::compute(&mesh);
+        let corners = FaceCorners::from_polar(&mesh, &polar).unwrap();
+        let fit = mesh_fit::fit_mesh(&mesh);
+        let eval =
+            SurfaceEvaluator::try_new(&mesh, &corners, fit.quadrics(), Method::Smooth).unwrap();
+        let k = 6;
+        let fine = reconstruct_mesh(&eval, k).unwrap().mesh;
+        assert_eq!(fine.n_faces(), mesh.n_faces() * k * k);
+        assert_eq!(fine.topology().euler_characteristic(), 2);
+        // Linear subdivision of the coarse mesh (the same samples on the flat faces).
+        let flat = reconstruct_mesh(
+            &SurfaceEvaluator::try_new(&mesh, &corners, fit.quadrics(), Method::Linear).unwrap(),
+            k,
+        )
+        .unwrap()
+        .mesh;
+        let (ours, linear) = (
+            max_radial_error(fine.positions()),
+            max_radial_error(flat.positions()),
+        );
+        println!("icosphere L{level}: max radial error blended {ours:.3e}, flat {linear:.3e}");
+        assert!(ours < linear / 4.0, "L{level}: {ours} vs {linear}");
+        assert!(
+            ours < previous / 4.0,
+            "no O(h²) convergence: {previous} → {ours}"
+        );
+        previous = ours;
+    }
+}
