@@ -161,7 +161,8 @@ pub fn draw(fitted: &Fitted, spec: &DrawSpec, globals: Globals) -> Result<Drawin
                     .map(|e| e.fields[0].gradient.norm())
                     .filter(|x| x.is_finite())
                     .fold(0.0, f64::max);
-                let scale = if max > 0.0 { 2.0 * length / max } else { 0.0 };
+                // The longest arrow is 1.35 sample radii.
+                let scale = if max > 0.0 { 3.0 * length / max } else { 0.0 };
                 ok.iter()
                     .map(|e| Glyph {
                         anchor: arr(&e.geometry.position),
