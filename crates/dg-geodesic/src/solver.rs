@@ -1019,7 +1019,7 @@ impl<'a, T: Real> Run<'a, T> {
         self.stats.vertex_pops += 1;
         let mut scratch = std::mem::take(&mut self.scratch);
         scratch.clear();
-        // Pass 1: take the lists, retrim, distance to c, best ray per half-edge.
+        // Pass 1: take the lists, distance to c, best ray per half-edge.
         for &corner in conn.corners(c as usize) {
             let h = (3 * (corner / 3) + (corner + 1) % 3) as usize;
             let mut k = self.head[h];
@@ -1030,14 +1030,11 @@ impl<'a, T: Real> Run<'a, T> {
             let e = conn.he[h];
             let tol = self.tol * e.len;
             while k != NONE {
-                let mut w = self.arena[k as usize];
+                let w = self.arena[k as usize];
                 self.free.push(k);
                 k = w.next;
-                if !self.trim(&mut w) {
-                    self.alive -= 1;
-                    self.stats.windows_pruned += 1;
-                    continue;
-                }
+                // (Re-trimming against the endpoint distances here prunes almost nothing:
+                // they were checked when the window was created.)
                 let den = e.cy - w.sy;
                 let xc = if den > T::zero() {
                     w.sx + (e.cx - w.sx) * (-w.sy) / den
