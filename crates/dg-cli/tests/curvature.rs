@@ -159,3 +159,29 @@ fn ply_output_carries_the_columns_as_vertex_properties() {
         );
     }
 }
+
+#[test]
+fn thread_count_does_not_change_the_tables() {
+    let dir = tempfile::tempdir().unwrap();
+    let (mesh, _, _, _) = icosphere_file(dir.path(), 2, 1.0);
+    let samples = dir.path().join("s.csv");
+    ok(&dg(&[
+        "sample",
+        s(&mesh),
+        "--regular",
+        "2",
+        "-o",
+        s(&samples),
+    ]));
+    for cmd in [
+        vec!["curvature", s(&mesh), "--at", s(&samples)],
+        vec!["field", s(&mesh), "--geodesic", "1,7", "--at", s(&samples)],
+        vec!["field", s(&mesh), "--geodesic", "4", "--method", "linear"],
+    ] {
+        let mut one = vec!["--threads", "1"];
+        one.extend(&cmd);
+        let mut two = vec!["--threads", "2"];
+        two.extend(&cmd);
+        assert_eq!(ok(&dg(&one)), ok(&dg(&two)), "{cmd:?}");
+    }
+}

@@ -33,10 +33,19 @@ pub enum Command {
     Info(InfoArgs),
     /// Curvature (K, H, principal curvatures and directions, normal, metric) at every vertex
     /// or at sample points.
+    ///
+    /// Columns: x,y,z,nx,ny,nz,K,H,k1,k2,d1x,d1y,d1z,d2x,d2y,d2z,g11,g12,g22 (point on the
+    /// smooth surface, unit normal, curvatures with k1 >= k2, principal directions, metric in
+    /// the triangle frame). At vertices (no --at) both methods give the vertex quadric's values
+    /// and the metric of the vertex quadric in its polar domain.
     Curvature(CurvatureArgs),
     /// Exact polyhedral geodesic distance from source vertices or surface points, per vertex.
     Geodesic(GeodesicArgs),
     /// Value, gradient, Hessian eigenvalues and Laplacian of a scalar field.
+    ///
+    /// Columns: x,y,z,f,gx,gy,gz,hess_min,hess_max,laplacian (gradient in world coordinates,
+    /// eigenvalues of the covariant Hessian relative to the metric, Laplace-Beltrami with
+    /// Δ = div grad). Rows that cannot be evaluated are NaN and reported on stderr.
     Field(FieldArgs),
     /// Writes sample points (face,alpha,beta) on the mesh.
     Sample(SampleArgs),
