@@ -108,7 +108,9 @@ pub struct PolarCoordinates<T> {
     one_offsets: Vec<u32>,
     one_ring: Vec<(VertexId, Vector2<T>)>,
     two_offsets: Vec<u32>,
-    two_ring: Vec<(VertexId, Vector2<T>)>,
+    /// The 2-ring entries per block of [`BLOCK`] vertices, as computed (no concatenation
+    /// copy); `two_offsets` index the whole sequence of blocks.
+    two_ring: Vec<Vec<(VertexId, Vector2<T>)>>,
     star_offsets: Vec<u32>,
     /// Per star face: the face and the corner of the centre vertex in it.
     star: Vec<(FaceId, u8)>,
@@ -147,33 +149,34 @@ fn prefix_offsets(lens: impl Iterator<Item = u32>, n: usize) -> Vec<u32> {
     off
 }
 
-/// Per-thread scratch: `slot[v]` is valid when `stamp[v] == generation`.
+/// Per-thread scratch: `slots[v].1` is valid when `slots[v].0 == generation` (stamp and slot
+/// side by side, one cache line per lookup).
 #[derive(Default)]
 struct Scratch {
-    stamp: Vec<u32>,
-    slot: Vec<u32>,
+    slots: Vec<(u32, u32)>,
     generation: u32,
 }
 
 impl Scratch {
     fn begin(&mut self, n: usize) {
-        if self.stamp.len() < n {
-            self.stamp = vec![0; n];
-            self.slot = vec![0; n];
+        if self.slots.len() < n {
+            self.slots = vec![(0, 0); n];
             self.generation = 0;
         }
         self.generation = self.generation.wrapping_add(1);
         if self.generation == 0 {
-            self.stamp.iter_mut().for_each(|s| *s = 0);
+            self.slots.iter_mut().for_each(|s| s.0 = 0);
             self.generation = 1;
         }
     }
+    #[inline]
     fn get(&self, v: u32) -> Option<u32> {
-        (self.stamp[v as usize] == self.generation).then(|| self.slot[v as usize])
+        let (stamp, slot) = self.slots[v as usize];
+        (stamp == self.generation).then_some(slot)
     }
+    #[inline]
     fn set(&mut self, v: u32, slot: u32) {
-        self.stamp[v as usize] = self.generation;
-        self.slot[v as usize] = slot;
+        self.slots[v as usize] = (self.generation, slot);
     }
 }
 
@@ -270,10 +273,7 @@ impl<T: Real> PolarCoordinates<T> {
             blocks.into_iter().map(work).collect()
         };
         let two_offsets = prefix_offsets(outs.iter().flat_map(|o| o.lens.iter().copied()), n);
-        let mut two_ring = Vec::with_capacity(two_offsets[n] as usize);
-        for o in outs {
-            two_ring.extend(o.entries);
-        }
+        let two_ring = outs.into_iter().map(|o| o.entries).collect();
         Self {
             one_offsets,
             one_ring,
@@ -315,7 +315,9 @@ impl<T: Real> PolarCoordinates<T> {
     /// If `v` is out of range.
     pub fn two_ring(&self, v: VertexId) -> &[(VertexId, Vector2<T>)] {
         let i = v.index();
-        &self.two_ring[self.two_offsets[i] as usize..self.two_offsets[i + 1] as usize]
+        let (block, start) = (i / BLOCK, self.two_offsets[i - i % BLOCK]);
+        &self.two_ring[block]
+            [(self.two_offsets[i] - start) as usize..(self.two_offsets[i + 1] - start) as usize]
     }
 
     /// Total angle `Θ = Σ φ_m` at `v` (radians).
@@ -396,7 +398,7 @@ fn compute_block<T: Real>(
         let mut edges: Vec<Vector3<T>> = Vec::new();
         let mut phi: Vec<T> = Vec::new();
         let mut placed: Vec<(u32, Vector2<T>)> = Vec::new();
-        let mut candidates: Vec<FaceId> = Vec::new();
+        let mut candidates: Vec<[u32; 3]> = Vec::new();
         let mut proposals: Vec<(u32, Vector2<T>, u32)> = Vec::new();
         let (mut one_pos, mut star_pos) = (0usize, 0usize);
         for vi in block.first..block.end {
@@ -495,6 +497,10 @@ fn one_ring<T: Real>(
 }
 
 /// Appends the 2-ring placement of `v` (module docs) to `two`.
+///
+/// Candidate faces are kept with their vertex ids (no re-reading of the face array per pass)
+/// and compacted in place after each pass, in their original order, so proposals and
+/// placements come in the same order as a naive scan that removes used faces one by one.
 #[allow(clippy::too_many_arguments)]
 fn two_ring<T: Real>(
     mesh: &TriMesh<T>,
@@ -503,7 +509,7 @@ fn two_ring<T: Real>(
     ring: &[(VertexId, Vector2<T>)],
     scratch: &mut Scratch,
     placed: &mut Vec<(u32, Vector2<T>)>,
-    candidates: &mut Vec<FaceId>,
+    candidates: &mut Vec<[u32; 3]>,
     proposals: &mut Vec<(u32, Vector2<T>, u32)>,
     two: &mut Vec<(VertexId, Vector2<T>)>,
 ) {
@@ -519,37 +525,40 @@ fn two_ring<T: Real>(
         }
     }
     let n_ring = placed.len() as u32;
+    let faces = mesh.faces();
     // Faces touching the 1-ring but not v, each listed once (by its first 1-ring vertex).
-    for (slot, &(a, _)) in placed.iter().enumerate().skip(1) {
+    for slot in 1..n_ring {
+        let a = placed[slot as usize].0;
         for &g in topo.vertex_faces(VertexId(a)) {
-            let gv = mesh.faces()[g.index()];
-            if gv.contains(&v.0) {
-                continue;
+            let gv = faces[g.index()];
+            let mut first = u32::MAX;
+            let mut touches_v = false;
+            for &w in &gv {
+                match scratch.get(w) {
+                    Some(0) => touches_v = true,
+                    Some(s) if s < n_ring => first = first.min(s),
+                    _ => {}
+                }
             }
-            let first = gv
-                .iter()
-                .filter_map(|&w| scratch.get(w))
-                .filter(|&s| s > 0 && s < n_ring)
-                .min();
-            if first == Some(slot as u32) {
-                candidates.push(g);
+            if !touches_v && first == slot {
+                candidates.push(gv);
             }
         }
     }
+    let pos = mesh.positions();
     loop {
         proposals.clear();
-        let mut k = 0;
-        while k < candidates.len() {
-            let g = candidates[k];
-            let gv = mesh.faces()[g.index()];
+        let mut keep = 0;
+        for k in 0..candidates.len() {
+            let gv = candidates[k];
             let slots = gv.map(|w| scratch.get(w));
             let n_placed = slots.iter().filter(|s| s.is_some()).count();
-            if n_placed == 3 {
-                candidates.remove(k);
+            if n_placed < 2 {
+                candidates[keep] = gv;
+                keep += 1;
                 continue;
             }
-            if n_placed < 2 {
-                k += 1;
+            if n_placed == 3 {
                 continue;
             }
             // Rotate so that the unplaced vertex is corner 2: face (p, q, w) CCW.
@@ -559,11 +568,10 @@ fn two_ring<T: Real>(
                 slots[(c + 1) % 3].unwrap_or(0),
                 slots[(c + 2) % 3].unwrap_or(0),
             );
-            let pos = |i: u32| mesh.positions()[i as usize];
             if let Some(wpos) = unfold(
-                &pos(p),
-                &pos(q),
-                &pos(w),
+                &pos[p as usize],
+                &pos[q as usize],
+                &pos[w as usize],
                 &placed[sp as usize].1,
                 &placed[sq as usize].1,
             ) {
@@ -575,14 +583,17 @@ fn two_ring<T: Real>(
                     None => proposals.push((w, wpos, 1)),
                 }
             }
-            // Keep candidate order stable for determinism: remove by shifting.
-            candidates.remove(k);
         }
+        candidates.truncate(keep);
         if proposals.is_empty() {
             break;
         }
         for &(w, sum, count) in proposals.iter() {
-            let u = sum / lit::<T>(f64::from(count));
+            let u = if count == 1 {
+                sum
+            } else {
+                sum / lit::<T>(f64::from(count))
+            };
             scratch.set(w, placed.len() as u32);
             placed.push((w, u));
             two.push((VertexId(w), u));
