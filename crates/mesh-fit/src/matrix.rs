@@ -23,31 +23,47 @@ pub struct SparseOperator<T: Real> {
     pub undefined: Vec<VertexId>,
 }
 
+/// The row combination of [`assemble_rows`]: `W_i` per vertex, or `W_i = I` (the rows of `M`
+/// themselves, `R = 5`).
+pub(crate) enum RowWeights<'a, T: Real, const R: usize> {
+    /// `W_i = I₅` at every fitted vertex (only meaningful for `R = 5`).
+    Identity,
+    /// `W_i = f(i)`; `None` marks an undefined vertex (zero rows).
+    PerVertex(&'a (dyn Fn(usize) -> Option<[[T; 5]; R]> + Sync)),
+}
+
 /// Assembles `R` rows per vertex: row `r` of vertex `i` is `Σ_k W_i[r][k] · (row 5i+k of M)`,
-/// with `W_i = weights(i)` (`None` = undefined vertex, zero rows). Entries per row are the
+/// with `W_i` from `weights` (undefined vertex = zero rows). Entries per row are the
 /// stencil of `i` and `i` itself, sorted by column; the entry at `i` is minus the sum of the
-/// others (computed in stencil order). Parallel by blocks, each entry computed by the same
-/// sequential code, so the result does not depend on the thread count.
+/// others (computed in stencil order). The CSR arrays are written in place, in parallel by
+/// blocks into disjoint slices of preallocated buffers, each entry computed by the same
+/// sequential code, so the result does not depend on the thread count. The column order of
+/// a vertex is sorted once and shared by its `R` rows.
 pub(crate) fn assemble_rows<T: Real, const R: usize>(
     fit: &MeshFit<T>,
-    weights: &(dyn Fn(usize) -> Option<[[T; 5]; R]> + Sync),
+    weights: RowWeights<'_, T, R>,
 ) -> SparseOperator<T> {
     let n = fit.n_vertices();
-    // Per-vertex weights (None for undefined rows) and entries per row.
-    let w: Vec<Option<[[T; 5]; R]>> = (0..n)
-        .into_par_iter()
-        .with_min_len(BLOCK)
-        .map(|i| {
-            if fit.stencil_len(i) == 0 {
-                None
-            } else {
-                weights(i)
-            }
-        })
-        .collect();
+    // Per-vertex weights (None for undefined rows); not stored for the identity.
+    let w: Vec<Option<[[T; 5]; R]>> = match weights {
+        RowWeights::Identity => Vec::new(),
+        RowWeights::PerVertex(f) => (0..n)
+            .into_par_iter()
+            .with_min_len(BLOCK)
+            .map(|i| if fit.stencil_len(i) == 0 { None } else { f(i) })
+            .collect(),
+    };
+    let identity = w.is_empty();
+    let defined = |i: usize| {
+        if identity {
+            fit.stencil_len(i) > 0
+        } else {
+            w[i].is_some()
+        }
+    };
     let per_row: Vec<usize> = (0..n)
         .map(|i| {
-            if w[i].is_some() {
+            if defined(i) {
                 fit.stencil_len(i) + 1
             } else {
                 0
@@ -83,10 +99,12 @@ pub(crate) fn assemble_rows<T: Real, const R: usize>(
     }
     jobs.into_par_iter().for_each(|(range, out_i, out_d)| {
         let mut order: Vec<(usize, usize)> = Vec::new();
-        let mut vals: Vec<T> = Vec::new();
+        let mut vals: Vec<[T; R]> = Vec::new();
         let mut pos = 0usize;
         for i in range {
-            let Some(wi) = w[i] else { continue };
+            if !defined(i) {
+                continue;
+            }
             let stencil = fit.stencil(VertexId(i as u32));
             let cols = fit.coefficients(VertexId(i as u32));
             // Sorted column order: (column, stencil slot); usize::MAX marks the vertex itself.
@@ -95,42 +113,62 @@ pub(crate) fn assemble_rows<T: Real, const R: usize>(
             order.push((i, usize::MAX));
             order.sort_unstable();
             let len = order.len();
-            for r in 0..R {
-                // Row r of W_i C_i, in stencil order; the vertex entry is minus its sum.
-                vals.clear();
-                let mut diag = T::zero();
-                for c in cols {
-                    let mut acc = T::zero();
-                    for k in 0..5 {
-                        acc += wi[r][k] * c[k];
+            // Rows of W_i C_i in stencil order; the vertex entry is minus their sum.
+            vals.clear();
+            let mut diag = [T::zero(); R];
+            match w.get(i) {
+                Some(Some(wi)) => {
+                    for c in cols {
+                        let mut v = [T::zero(); R];
+                        for r in 0..R {
+                            let mut acc = T::zero();
+                            for k in 0..5 {
+                                acc += wi[r][k] * c[k];
+                            }
+                            diag[r] += acc;
+                            v[r] = acc;
+                        }
+                        vals.push(v);
                     }
-                    diag += acc;
-                    vals.push(acc);
                 }
-                for (slot, &(col, m)) in order.iter().enumerate() {
-                    out_i[pos + slot] = col;
-                    out_d[pos + slot] = if m == usize::MAX { -diag } else { vals[m] };
+                _ => {
+                    for c in cols {
+                        let mut v = [T::zero(); R];
+                        v.copy_from_slice(&c[..R]);
+                        for (d, &x) in diag.iter_mut().zip(&v) {
+                            *d += x;
+                        }
+                        vals.push(v);
+                    }
                 }
-                pos += len;
             }
+            let rows_i = &mut out_i[pos..pos + R * len];
+            let rows_d = &mut out_d[pos..pos + R * len];
+            for (r, (row_i, row_d)) in rows_i
+                .chunks_exact_mut(len)
+                .zip(rows_d.chunks_exact_mut(len))
+                .enumerate()
+            {
+                for ((&(col, m), oi), od) in order.iter().zip(row_i).zip(row_d) {
+                    *oi = col;
+                    *od = if m == usize::MAX {
+                        -diag[r]
+                    } else {
+                        vals[m][r]
+                    };
+                }
+            }
+            pos += R * len;
         }
     });
     let undefined = (0..n)
-        .filter(|&i| w[i].is_none())
+        .filter(|&i| !defined(i))
         .map(|i| VertexId(i as u32))
         .collect();
     SparseOperator {
         matrix: CsMat::new((R * n, n), indptr, indices, data),
         undefined,
     }
-}
-
-fn identity5<T: Real>() -> [[T; 5]; 5] {
-    let mut w = [[T::zero(); 5]; 5];
-    for k in 0..5 {
-        w[k][k] = T::one();
-    }
-    w
 }
 
 impl<T: Real> MeshFit<T> {
@@ -161,8 +199,7 @@ impl<T: Real> MeshFit<T> {
     /// # Ok::<(), dg_mesh::MeshError>(())
     /// ```
     pub fn fitting_matrix(&self) -> sprs::CsMat<T> {
-        let w = identity5::<T>();
-        assemble_rows::<T, 5>(self, &|_| Some(w)).matrix
+        assemble_rows::<T, 5>(self, RowWeights::Identity).matrix
     }
 }
 

@@ -19,7 +19,7 @@ use dg_core::{
 use dg_mesh::VertexId;
 use rayon::prelude::*;
 
-use crate::matrix::{SparseOperator, assemble_rows};
+use crate::matrix::{RowWeights, SparseOperator, assemble_rows};
 use crate::{FitError, MeshFit};
 
 /// The jet of the field with the single coefficient `d_{k+1} = 1` at the origin.
@@ -128,7 +128,7 @@ impl<T: Real> MeshFit<T> {
             }
             Some(w)
         };
-        assemble_rows::<T, 3>(self, &weights)
+        assemble_rows::<T, 3>(self, RowWeights::PerVertex(&weights))
     }
 
     /// The sparse Laplace–Beltrami operator `L` (`n × n`, CSR): row `i` gives
@@ -159,6 +159,6 @@ impl<T: Real> MeshFit<T> {
             }
             Some(w)
         };
-        assemble_rows::<T, 1>(self, &weights)
+        assemble_rows::<T, 1>(self, RowWeights::PerVertex(&weights))
     }
 }

@@ -12,7 +12,7 @@
 //!   (the minimum-norm least-squares solution for rank-deficient stencils).
 
 use dg_core::{Real, Vector2, epsilon, lit, to_f64};
-use nalgebra::{DMatrix, Matrix5, SVD, Vector5};
+use nalgebra::{DMatrix, SVD, Vector5};
 
 use crate::PseudoInverseMethod;
 
@@ -31,15 +31,84 @@ fn monomials<T: Real>(u: &Vector2<T>, inv_h: T) -> Vector5<T> {
     Vector5::new(s, t, s * s, s * t, t * t)
 }
 
+/// A symmetric 5×5 matrix as plain rows (the fixed stack layout of the hot path).
+type Sym5<T> = [[T; 5]; 5];
+
+/// Frobenius norm of a 5×5 matrix.
+#[inline]
+fn frobenius<T: Real>(a: &Sym5<T>) -> T {
+    let mut s = T::zero();
+    for row in a {
+        for &x in row {
+            s += x * x;
+        }
+    }
+    s.sqrt()
+}
+
 /// `sqrt(‖N‖_F ‖N⁻¹‖_F)`: an estimate of the 2-norm condition number of `WÂ` that is never
 /// below it and at most `√5` times above it (cheap: `N⁻¹` is needed anyway).
-fn condition_estimate<T: Real>(n: &Matrix5<T>, n_inv: &Matrix5<T>) -> f64 {
-    to_f64((n.norm() * n_inv.norm()).sqrt())
+fn condition_estimate<T: Real>(n: &Sym5<T>, n_inv: &Sym5<T>) -> f64 {
+    to_f64((frobenius(n) * frobenius(n_inv)).sqrt())
+}
+
+/// `N⁻¹` of a symmetric positive definite 5×5 matrix by Cholesky, `N = L Lᵀ`,
+/// `N⁻¹ = L⁻ᵀ L⁻¹`; `None` when a pivot is not positive (or NaN), i.e. `N` is not
+/// numerically positive definite.
+fn cholesky_inverse<T: Real>(n: &Sym5<T>) -> Option<Sym5<T>> {
+    let mut l = [[T::zero(); 5]; 5];
+    for j in 0..5 {
+        let mut d = n[j][j];
+        for k in 0..j {
+            d -= l[j][k] * l[j][k];
+        }
+        if d.partial_cmp(&T::zero()) != Some(core::cmp::Ordering::Greater) {
+            return None;
+        }
+        let ljj = d.sqrt();
+        l[j][j] = ljj;
+        let inv = T::one() / ljj;
+        for i in j + 1..5 {
+            let mut x = n[i][j];
+            for k in 0..j {
+                x -= l[i][k] * l[j][k];
+            }
+            l[i][j] = x * inv;
+        }
+    }
+    // L⁻¹ (lower triangular), column by column.
+    let mut li = [[T::zero(); 5]; 5];
+    for j in 0..5 {
+        li[j][j] = T::one() / l[j][j];
+        for i in j + 1..5 {
+            let mut x = T::zero();
+            for k in j..i {
+                x += l[i][k] * li[k][j];
+            }
+            li[i][j] = -x / l[i][i];
+        }
+    }
+    let mut out = [[T::zero(); 5]; 5];
+    for r in 0..5 {
+        for c in r..5 {
+            let mut x = T::zero();
+            for k in c..5 {
+                x += li[k][r] * li[k][c];
+            }
+            out[r][c] = x;
+            out[c][r] = x;
+        }
+    }
+    if out.iter().all(|row| row.iter().all(|x| x.is_finite())) {
+        Some(out)
+    } else {
+        None
+    }
 }
 
 /// Normal matrix `N = ÂᵀW²Â` of the scaled weighted design matrix.
-fn normal_matrix<T: Real>(points: &[Vector2<T>], weights: &[T], inv_h: T) -> Matrix5<T> {
-    let mut n = Matrix5::<T>::zeros();
+fn normal_matrix<T: Real>(points: &[Vector2<T>], weights: &[T], inv_h: T) -> Sym5<T> {
+    let mut n = [[T::zero(); 5]; 5];
     for (m, u) in points.iter().enumerate() {
         let a = monomials(u, inv_h);
         let w = if weights.is_empty() {
@@ -49,16 +118,16 @@ fn normal_matrix<T: Real>(points: &[Vector2<T>], weights: &[T], inv_h: T) -> Mat
         };
         let w2 = w * w;
         // Symmetric rank-one update, upper triangle only.
-        for c in 0..5 {
-            let ac = a[c] * w2;
-            for r in 0..=c {
-                n[(r, c)] += a[r] * ac;
+        for r in 0..5 {
+            let ar = a[r] * w2;
+            for c in r..5 {
+                n[r][c] += ar * a[c];
             }
         }
     }
-    for c in 0..5 {
-        for r in 0..c {
-            n[(c, r)] = n[(r, c)];
+    for r in 0..5 {
+        for c in 0..r {
+            n[r][c] = n[c][r];
         }
     }
     n
@@ -91,15 +160,29 @@ pub(crate) fn pseudo_inverse_into<T: Real>(
     if k >= 5 {
         let n = normal_matrix(points, weights, inv_h);
         let limit = to_f64(epsilon::<T>()).powf(-1.0 / 3.0);
-        if let Some(chol) = n.cholesky() {
-            let n_inv = chol.inverse();
+        if let Some(n_inv) = cholesky_inverse(&n) {
             let condition = condition_estimate(&n, &n_inv);
             if condition <= limit {
+                // Rows of D⁻¹ N⁻¹, so that c_m = w_m² D⁻¹ N⁻¹ a_m is one 5×5 product.
+                let mut s = n_inv;
+                for (r, row) in s.iter_mut().enumerate() {
+                    for x in row.iter_mut() {
+                        *x *= d_inv[r];
+                    }
+                }
+                out.reserve(k);
                 for (m, u) in points.iter().enumerate() {
                     let a = monomials(u, inv_h);
                     let w2 = weight(m) * weight(m);
-                    let c = (n_inv * a).component_mul(&d_inv) * w2;
-                    out.push([c[0], c[1], c[2], c[3], c[4]]);
+                    let mut c = [T::zero(); 5];
+                    for (cr, row) in c.iter_mut().zip(&s) {
+                        let mut x = T::zero();
+                        for q in 0..5 {
+                            x += row[q] * a[q];
+                        }
+                        *cr = x * w2;
+                    }
+                    out.push(c);
                 }
                 return PinvInfo {
                     rank: 5,
@@ -189,8 +272,8 @@ pub(crate) fn design_condition<T: Real>(points: &[Vector2<T>], weights: &[T], h:
         return f64::INFINITY;
     }
     let n = normal_matrix(points, weights, T::one() / h);
-    match n.cholesky() {
-        Some(chol) => condition_estimate(&n, &chol.inverse()),
+    match cholesky_inverse(&n) {
+        Some(n_inv) => condition_estimate(&n, &n_inv),
         None => f64::INFINITY,
     }
 }

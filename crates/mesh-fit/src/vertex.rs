@@ -71,10 +71,13 @@ fn fill_weights<T: Real>(stencil: &Stencil<T>, weighting: RowWeighting, out: &mu
     out.clear();
     if weighting == RowWeighting::Gaussian {
         let inv = T::one() / stencil.mean_radius;
-        out.extend(stencil.points.iter().map(|p| {
-            let r = p.norm() * inv;
-            (-(r * r)).exp()
-        }));
+        let inv2 = inv * inv;
+        out.extend(
+            stencil
+                .points
+                .iter()
+                .map(|p| (-(p.norm_squared() * inv2)).exp()),
+        );
     }
 }
 
