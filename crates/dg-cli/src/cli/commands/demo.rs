@@ -29,6 +29,7 @@ use crate::cli::Globals;
 use crate::cli::args::{DemoArgs, GlyphKind, Method};
 use crate::cli::picture::{self, DrawSpec, Drawing, Scalar};
 use crate::cli::pipeline::Fitted;
+use crate::cli::progress::Progress;
 
 /// Sizes of one run of the demo.
 struct Sizes {
@@ -418,28 +419,31 @@ pub fn run(args: &DemoArgs, globals: Globals) -> Result<()> {
             0,
         ),
     ];
-    for (name, title, scalar, use_sin, glyphs, isolines) in figures {
-        let (cfield, ffield) = if use_sin {
-            (&f_coarse, &f_fine)
-        } else {
-            (&d_coarse, &d_fine)
-        };
-        let (ours, linear, fine_d) = triple(scalar, Some(cfield), Some(ffield), glyphs)
+    Progress::spin(globals, "drawing the figures", || -> Result<()> {
+        for (name, title, scalar, use_sin, glyphs, isolines) in figures {
+            let (cfield, ffield) = if use_sin {
+                (&f_coarse, &f_fine)
+            } else {
+                (&d_coarse, &d_fine)
+            };
+            let (ours, linear, fine_d) = triple(scalar, Some(cfield), Some(ffield), glyphs)
+                .with_context(|| format!("figure {name}"))?;
+            write_figure(
+                dir,
+                &sizes,
+                &Figure {
+                    name,
+                    title,
+                    ours,
+                    linear,
+                    fine: fine_d,
+                    isolines,
+                },
+            )
             .with_context(|| format!("figure {name}"))?;
-        write_figure(
-            dir,
-            &sizes,
-            &Figure {
-                name,
-                title,
-                ours,
-                linear,
-                fine: fine_d,
-                isolines,
-            },
-        )
-        .with_context(|| format!("figure {name}"))?;
-    }
+        }
+        Ok(())
+    })?;
 
     // Errors at Poisson disk samples of the coarse mesh.
     let samples = poisson_disk_samples(
@@ -465,7 +469,6 @@ pub fn run(args: &DemoArgs, globals: Globals) -> Result<()> {
     let report = report_text(&coarse, &fine, &rows, samples.len(), k, exclusion, elapsed);
     let path = dir.join("report.md");
     std::fs::write(&path, &report).with_context(|| format!("{}: cannot write", path.display()))?;
-    let _ = globals;
     print!("{}", summary_table(&rows));
     println!(
         "pictures, meshes and report.md in {} ({elapsed:.1} s)",
