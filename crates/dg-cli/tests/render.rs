@@ -304,3 +304,35 @@ fn glyphs_add_ink_on_top_of_the_surface() {
     assert!(dark_pixels(&gradient) > base + 200, "gradient arrows drawn");
     assert_ne!(metric, gradient);
 }
+
+#[test]
+fn linear_values_are_drawn_on_the_input_mesh_even_with_a_degenerate_face() {
+    let dir = tempfile::tempdir().unwrap();
+    // Face 2 has zero area: no triangle frame, so the blended tessellation is refused, but the
+    // linear interpolant of the values can still be drawn.
+    let p = vec![
+        [0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [2.0, 0.0, 0.0],
+        [1.0, 1.0, 0.0],
+    ];
+    let f = vec![[0, 1, 3], [1, 2, 3], [0, 2, 1]];
+    let mesh = write_obj(dir.path(), "deg.obj", &p, &f);
+    let values = write_text(dir.path(), "v.txt", "0\n1\n2\n3\n");
+    let png = dir.path().join("v.png");
+    let args = [
+        "render",
+        s(&mesh),
+        "--values",
+        s(&values),
+        "--size",
+        "200x150",
+        "-o",
+        s(&png),
+    ];
+    bad_input(&dg(&args), &["deg.obj", "face 2"]);
+    let mut linear = args.to_vec();
+    linear.extend(["--method", "linear"]);
+    ok(&dg(&linear));
+    assert_eq!(decode(&png).0, 200);
+}

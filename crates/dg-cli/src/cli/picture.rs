@@ -106,6 +106,20 @@ pub fn draw(fitted: &Fitted, spec: &DrawSpec, globals: Globals) -> Result<Drawin
     if needs_field && spec.field.is_none() {
         bail!("this picture needs a field: give --values FILE or a geodesic source");
     }
+    if let (Method::Linear, Some(Scalar::Value), None, Some(values)) =
+        (spec.method, spec.scalar, spec.glyphs, spec.field)
+    {
+        // The baseline's value is the linear interpolant of the vertex values: the input mesh
+        // drawn as it is shows exactly that (and needs no triangle frames, so it also works on
+        // meshes with degenerate faces).
+        return Ok(Drawing {
+            positions: fitted.mesh.positions().iter().map(arr).collect(),
+            triangles: fitted.mesh.faces().to_vec(),
+            failed: values.iter().filter(|v| !v.is_finite()).count(),
+            values: Some(values.to_vec()),
+            glyphs: Vec::new(),
+        });
+    }
     let eval = fitted.evaluator(spec.method)?;
     let field = spec.field.map(|v| fitted.field(v));
     let fields: Vec<&[dg_core::QuadraticField<f64>]> = field.iter().map(Vec::as_slice).collect();
