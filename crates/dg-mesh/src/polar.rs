@@ -482,7 +482,12 @@ fn one_ring<T: Real>(
     for (m, (&w, slot)) in fan.iter().zip(ring.iter_mut()).enumerate() {
         let r = edges[m].norm();
         degenerate |= r <= T::zero();
-        let (sin, cos) = theta.sin_cos();
+        // θ_0 = 0 exactly: no trigonometry for the first neighbour.
+        let (sin, cos) = if m == 0 {
+            (T::zero(), T::one())
+        } else {
+            theta.sin_cos()
+        };
         *slot = (w, Vector2::new(r * cos, r * sin));
         if m < h {
             theta += sigma * phi[m];
@@ -525,12 +530,14 @@ fn two_ring<T: Real>(
         }
     }
     let n_ring = placed.len() as u32;
-    let faces = mesh.faces();
     // Faces touching the 1-ring but not v, each listed once (by its first 1-ring vertex).
+    // Face `m` of `a` is `(a, fan_a[m], fan_a[m+1])` (CCW), read from the fan of `a`
+    // instead of the face array.
     for slot in 1..n_ring {
         let a = placed[slot as usize].0;
-        for &g in topo.vertex_faces(VertexId(a)) {
-            let gv = faces[g.index()];
+        let fan_a = topo.vertex_fan(VertexId(a));
+        for m in 0..topo.vertex_degree(VertexId(a)) {
+            let gv = [a, fan_a[m].0, fan_a[(m + 1) % fan_a.len()].0];
             let mut first = u32::MAX;
             let mut touches_v = false;
             for &w in &gv {
