@@ -98,7 +98,7 @@ pub(crate) fn assemble_rows<T: Real, const R: usize>(
         }
     }
     jobs.into_par_iter().for_each(|(range, out_i, out_d)| {
-        let mut order: Vec<(usize, usize)> = Vec::new();
+        let mut order: Vec<u64> = Vec::new();
         let mut vals: Vec<[T; R]> = Vec::new();
         let mut pos = 0usize;
         for i in range {
@@ -107,10 +107,16 @@ pub(crate) fn assemble_rows<T: Real, const R: usize>(
             }
             let stencil = fit.stencil(VertexId(i as u32));
             let cols = fit.coefficients(VertexId(i as u32));
-            // Sorted column order: (column, stencil slot); usize::MAX marks the vertex itself.
+            // Sorted column order: keys `column << 32 | stencil slot` (vertex ids and slots
+            // are below 2^32); slot `u32::MAX` marks the vertex itself.
             order.clear();
-            order.extend(stencil.iter().enumerate().map(|(m, v)| (v.index(), m)));
-            order.push((i, usize::MAX));
+            order.extend(
+                stencil
+                    .iter()
+                    .enumerate()
+                    .map(|(m, v)| (u64::from(v.0) << 32) | m as u64),
+            );
+            order.push(((i as u64) << 32) | u64::from(u32::MAX));
             order.sort_unstable();
             let len = order.len();
             // Rows of W_i C_i in stencil order; the vertex entry is minus their sum.
@@ -149,12 +155,13 @@ pub(crate) fn assemble_rows<T: Real, const R: usize>(
                 .zip(rows_d.chunks_exact_mut(len))
                 .enumerate()
             {
-                for ((&(col, m), oi), od) in order.iter().zip(row_i).zip(row_d) {
-                    *oi = col;
-                    *od = if m == usize::MAX {
+                for ((&key, oi), od) in order.iter().zip(row_i).zip(row_d) {
+                    let m = key as u32;
+                    *oi = (key >> 32) as usize;
+                    *od = if m == u32::MAX {
                         -diag[r]
                     } else {
-                        vals[m][r]
+                        vals[m as usize][r]
                     };
                 }
             }
