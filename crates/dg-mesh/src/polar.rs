@@ -391,7 +391,13 @@ fn compute_block<T: Real>(
     let topo = mesh.topology();
     let mut out = TwoRingOut {
         lens: Vec::with_capacity(block.end - block.first),
-        entries: Vec::new(),
+        // A regular triangle mesh has twice as many 2-ring as 1-ring vertices: reserve that
+        // (plus slack) so the block's buffer rarely grows and is copied.
+        entries: if with_two_ring {
+            Vec::with_capacity(2 * block.one.len() + block.one.len() / 8)
+        } else {
+            Vec::new()
+        },
     };
     SCRATCH.with(|cell| {
         let mut scratch = cell.borrow_mut();
