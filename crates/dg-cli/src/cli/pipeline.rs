@@ -2,6 +2,8 @@
 //! the evaluators of both methods (mesh-blend), and the tables of `dg curvature` / `dg field`.
 //! Every number comes from those crates; this module only arranges them into columns.
 
+use std::path::Path;
+
 use anyhow::{Context, Result};
 use dg_cli::input::Sample;
 use dg_core::{FieldOperators, QuadraticField};
@@ -122,6 +124,19 @@ pub fn surface_points(mesh: &TriMesh<f64>, samples: &[Sample]) -> Result<Vec<Sur
                 .with_context(|| format!("sample {} ({},{},{})", i + 1, s.face, s.alpha, s.beta))
         })
         .collect()
+}
+
+/// The points of an `--at SAMPLES` file on `mesh`, or `None` when no file is given.
+pub fn sample_points(
+    mesh: &TriMesh<f64>,
+    at: Option<&Path>,
+) -> Result<Option<Vec<SurfacePoint<f64>>>> {
+    let Some(path) = at else { return Ok(None) };
+    let samples = super::mesh_io::read_samples(path)?;
+    let name = path.display().to_string();
+    surface_points(mesh, &samples)
+        .with_context(|| name)
+        .map(Some)
 }
 
 /// A table: one column per name, filled row by row; a row that cannot be evaluated is NaN

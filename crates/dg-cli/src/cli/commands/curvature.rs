@@ -18,14 +18,7 @@ pub fn run(args: &CurvatureArgs, globals: Globals) -> Result<()> {
     let loaded = mesh_io::read(&args.mesh, globals)?;
     let mesh = &loaded.mesh;
     let file = args.mesh.display().to_string();
-    let points = match &args.at {
-        Some(path) => {
-            let samples = mesh_io::read_samples(path)?;
-            let name = path.display().to_string();
-            Some(pipeline::surface_points(mesh, &samples).with_context(|| name.clone())?)
-        }
-        None => None,
-    };
+    let points = pipeline::sample_points(mesh, args.at.as_deref())?;
     let fitted = Fitted::new(mesh, globals).with_context(|| file.clone())?;
     let table = match &points {
         None => pipeline::vertex_curvature(&fitted),

@@ -44,14 +44,7 @@ pub fn run(args: &FieldArgs, globals: Globals) -> Result<()> {
     let loaded = mesh_io::read(&args.mesh, globals)?;
     let mesh = &loaded.mesh;
     let file = args.mesh.display().to_string();
-    let points = match &args.at {
-        Some(path) => {
-            let samples = mesh_io::read_samples(path)?;
-            let name = path.display().to_string();
-            Some(pipeline::surface_points(mesh, &samples).with_context(|| name.clone())?)
-        }
-        None => None,
-    };
+    let points = pipeline::sample_points(mesh, args.at.as_deref())?;
     let values = field_values(
         mesh,
         &file,
