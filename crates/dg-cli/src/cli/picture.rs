@@ -3,7 +3,7 @@
 
 use anyhow::{Context, Result, bail};
 use dg_cli::render::font::{cap_height, draw_text, text_width};
-use dg_cli::render::{Glyph, GlyphShape, Image, WHITE};
+use dg_cli::render::{Glyph, GlyphShape, Image, Scene, Values, WHITE};
 use dg_core::{FieldOperators, Vector3};
 use mesh_blend::{
     Execution, PointEvaluation, PoissonOptions, PoissonTarget, poisson_disk_samples,
@@ -81,6 +81,21 @@ pub struct Drawing {
     pub glyphs: Vec<Glyph>,
     /// Values that could not be evaluated.
     pub failed: usize,
+}
+
+impl Drawing {
+    /// The renderer's view of this drawing (borrowed, nothing copied).
+    pub fn scene(&self) -> Scene<'_> {
+        Scene {
+            positions: &self.positions,
+            triangles: &self.triangles,
+            values: match &self.values {
+                Some(v) => Values::PerVertex(v),
+                None => Values::None,
+            },
+            glyphs: &self.glyphs,
+        }
+    }
 }
 
 /// The default number of subdivisions: about 150 000 triangles in all, at most 12 a side

@@ -17,7 +17,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use dg_cli::render::{ColourMapChoice, Projection, RenderOptions, Scene, UpAxis, Values, View};
+use dg_cli::render::{ColourMapChoice, Projection, RenderOptions, UpAxis, View};
 use dg_core::{Sphere, Vector3};
 use dg_geodesic::{GeodesicSolver, GeodesicSource};
 use dg_mesh::generators::{self, Jitter};
@@ -245,16 +245,7 @@ fn common_range(drawings: &[&Drawing]) -> Option<(f64, f64)> {
 }
 
 fn panel(drawing: &Drawing, options: &RenderOptions) -> Result<dg_cli::render::Image> {
-    let values = match &drawing.values {
-        Some(v) => Values::PerVertex(v),
-        None => Values::None,
-    };
-    let scene = Scene {
-        positions: &drawing.positions,
-        triangles: &drawing.triangles,
-        values,
-        glyphs: &drawing.glyphs,
-    };
+    let scene = drawing.scene();
     Ok(dg_cli::render::render(&scene, options)?.image)
 }
 

@@ -8,9 +8,7 @@
 
 use anyhow::{Context, Result};
 use dg_cli::input::Quantity;
-use dg_cli::render::{
-    ColourMapChoice, Projection, RenderOptions, Scene, UpAxis, Values, View, render,
-};
+use dg_cli::render::{ColourMapChoice, Projection, RenderOptions, UpAxis, View, render};
 
 use super::field::field_values;
 use crate::cli::Globals;
@@ -56,16 +54,7 @@ pub fn draw_png(
     out: &std::path::Path,
     globals: Globals,
 ) -> Result<()> {
-    let values = match &drawing.values {
-        Some(v) => Values::PerVertex(v),
-        None => Values::None,
-    };
-    let scene = Scene {
-        positions: &drawing.positions,
-        triangles: &drawing.triangles,
-        values,
-        glyphs: &drawing.glyphs,
-    };
+    let scene = drawing.scene();
     let rendering = Progress::spin(globals, "rendering", || render(&scene, options))?;
     if rendering.report.non_finite_values > 0 && !globals.quiet {
         eprintln!(
