@@ -41,6 +41,7 @@
 //!
 //! ## Contents
 //! - [`Real`], [`lit`]: the one scalar trait (`f32` and `f64`) and the literal helper.
+//! - [`Parallelism`]: the one parallelism choice of every options struct in the workspace.
 //! - [`SurfaceJet`], [`FieldJet`]: 2-jets; [`LocalParametrization`], [`LocalField`]: the traits.
 //! - [`Quadric`], [`QuadraticField`], [`AffineMap2`]: quadratic patches and their closed-form
 //!   affine reparametrization and blending.
@@ -56,6 +57,7 @@ pub mod error;
 pub mod jet;
 pub mod operators;
 pub mod param;
+pub mod parallelism;
 pub mod quadric;
 pub mod real;
 pub mod surfaces;
@@ -70,6 +72,7 @@ pub use operators::{
     TangentFieldJet,
 };
 pub use param::{LocalField, LocalParametrization};
+pub use parallelism::Parallelism;
 pub use quadric::{AffineMap2, QuadraticField, Quadric};
 pub use real::{Real, epsilon, from_usize, lit, to_f64};
 pub use surfaces::{

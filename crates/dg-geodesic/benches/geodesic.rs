@@ -2,40 +2,14 @@
 //!
 //! `geodesic/icosphere/<V>` on generated unit icospheres (levels 7 and 8: 163842 and 655362
 //! vertices; level 8 takes minutes per solve and only runs with `DG_BENCH_LARGE=1`) and `geodesic/bunny_70k/35342` on the
-//! shared Stanford bunny (source: vertex 4870, the top of the head) when the shared data is
-//! present. Solver construction (`geodesic_build/...`) is timed separately.
+//! Stanford bunny of the test data (source: vertex 4870, the top of the head). Solver construction (`geodesic_build/...`) is timed separately.
 
 use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use dg_core::Vector3;
 use dg_geodesic::{GeodesicSolver, GeodesicSource};
 use dg_mesh::{TriMesh, VertexId};
-
-fn read_obj(path: &std::path::Path) -> Option<TriMesh<f64>> {
-    let text = std::fs::read_to_string(path).ok()?;
-    let mut v = Vec::new();
-    let mut f = Vec::new();
-    for line in text.lines() {
-        let mut it = line.split_whitespace();
-        match it.next() {
-            Some("v") => {
-                let c: Vec<f64> = it.take(3).filter_map(|s| s.parse().ok()).collect();
-                v.push(Vector3::new(c[0], c[1], c[2]));
-            }
-            Some("f") => {
-                let c: Vec<u32> = it
-                    .take(3)
-                    .filter_map(|s| s.split('/').next()?.parse::<u32>().ok())
-                    .collect();
-                f.push([c[0] - 1, c[1] - 1, c[2] - 1]);
-            }
-            _ => {}
-        }
-    }
-    TriMesh::try_new(v, f).ok()
-}
 
 fn bench_mesh(c: &mut Criterion, name: &str, mesh: &TriMesh<f64>, source: u32, samples: usize) {
     let id = format!("{name}/{}", mesh.n_vertices());
@@ -58,14 +32,10 @@ fn bench_mesh(c: &mut Criterion, name: &str, mesh: &TriMesh<f64>, source: u32, s
 }
 
 fn geodesic(c: &mut Criterion) {
-    let data = std::path::PathBuf::from(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/data/meshes/bunny_70k.obj"
-    ));
-    match read_obj(&data) {
-        Some(bunny) => bench_mesh(c, "bunny_70k", &bunny, 4870, 10),
-        None => println!("skipping geodesic/bunny_70k: {} not found", data.display()),
-    }
+    let bunny = dg_mesh::io::read_mesh::<f64>(dg_testdata::path("meshes/bunny_70k.obj"))
+        .expect("bunny_70k reads")
+        .mesh;
+    bench_mesh(c, "bunny_70k", &bunny, 4870, 10);
     let large = std::env::var_os("DG_BENCH_LARGE").is_some();
     for level in [7, 8] {
         if level == 8 && !large {

@@ -1,58 +1,14 @@
-//! Shared helpers: data location, a minimal OBJ / CSV reader, tolerances, small geometry.
+//! Shared helpers: test meshes, tolerances, small geometry.
 
 #![allow(dead_code)]
-
-use std::path::PathBuf;
 
 use dg_core::{Real, Vector3, epsilon, lit, to_f64};
 use dg_mesh::TriMesh;
 
-/// The shared data folder, if present.
-pub fn data_dir() -> Option<PathBuf> {
-    let p = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data"));
-    p.join("geodesic").is_dir().then_some(p)
-}
-
-/// Reads the `v` / `f` lines of an OBJ file (1-based triangles).
-pub fn read_obj(path: &std::path::Path) -> (Vec<Vector3<f64>>, Vec<[u32; 3]>) {
-    let text = std::fs::read_to_string(path).expect("readable OBJ");
-    let mut v = Vec::new();
-    let mut f = Vec::new();
-    for line in text.lines() {
-        let mut it = line.split_whitespace();
-        match it.next() {
-            Some("v") => {
-                let c: Vec<f64> = it.take(3).map(|s| s.parse().expect("float")).collect();
-                v.push(Vector3::new(c[0], c[1], c[2]));
-            }
-            Some("f") => {
-                let c: Vec<u32> = it
-                    .take(3)
-                    .map(|s| s.split('/').next().unwrap().parse::<u32>().expect("index") - 1)
-                    .collect();
-                f.push([c[0], c[1], c[2]]);
-            }
-            _ => {}
-        }
-    }
-    (v, f)
-}
-
-/// Reads a CSV with one header line into (header, rows of f64).
-pub fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
-    let text = std::fs::read_to_string(path).expect("readable CSV");
-    let mut lines = text.lines();
-    let header = lines
-        .next()
-        .expect("header")
-        .split(',')
-        .map(str::to_string)
-        .collect();
-    let rows = lines
-        .filter(|l| !l.trim().is_empty())
-        .map(|l| l.split(',').map(|s| s.parse().expect("number")).collect())
-        .collect();
-    (header, rows)
+/// Positions and faces of a mesh of the repository's `data/meshes`.
+pub fn read_test_mesh(name: &str) -> (Vec<Vector3<f64>>, Vec<[u32; 3]>) {
+    let (p, f) = dg_testdata::read_obj(&format!("meshes/{name}.obj"));
+    (p.into_iter().map(Vector3::from).collect(), f)
 }
 
 /// Converts a mesh to another scalar type.

@@ -1,36 +1,19 @@
-//! Against the exact MMP reference distances in the shared data (and the analytic columns
+//! Against the exact MMP reference distances of the test data (and the analytic columns
 //! for the plane and the prism).
 
 use crate::common::*;
 use dg_geodesic::{GeodesicSolver, GeodesicSource};
 use dg_mesh::VertexId;
 
-fn sources(dir: &std::path::Path, mesh: &str, set: &str) -> Vec<u32> {
-    let text = std::fs::read_to_string(dir.join("geodesic/sources.csv")).expect("sources.csv");
-    for line in text.lines().skip(1) {
-        let cols: Vec<&str> = line.split(',').collect();
-        if cols[0] == mesh && cols[1] == set {
-            return cols[2]
-                .split_whitespace()
-                .map(|s| s.parse().expect("id"))
-                .collect();
-        }
-    }
-    panic!("no sources for {mesh}/{set}");
-}
-
 fn check(mesh_name: &str) {
-    let Some(dir) = data_dir() else {
-        println!("skipped {mesh_name}: shared data folder not found");
-        return;
-    };
-    let (p, f) = read_obj(&dir.join(format!("meshes/{mesh_name}.obj")));
+    let (p, f) = read_test_mesh(mesh_name);
     let mesh = mesh_as::<f64>(&p, &f);
     let diag = diagonal(&mesh);
-    let (header, rows) = read_csv(&dir.join(format!("geodesic/{mesh_name}.csv")));
+    let reference = dg_testdata::Csv::read(&format!("geodesic/{mesh_name}.csv"));
+    let (header, rows) = (reference.header, reference.rows);
     let solver = GeodesicSolver::new(&mesh);
     for (col, set) in [(1usize, "single"), (2, "multi")] {
-        let src: Vec<GeodesicSource<f64>> = sources(&dir, mesh_name, set)
+        let src: Vec<GeodesicSource<f64>> = dg_testdata::geodesic_sources(mesh_name, set)
             .into_iter()
             .map(|v| GeodesicSource::Vertex(VertexId(v)))
             .collect();
@@ -73,7 +56,7 @@ macro_rules! reference_tests {
     };
 }
 
-// Every shared reference mesh runs by default: the largest (bunny_70k, 70k faces) takes about
+// Every reference mesh runs by default: the largest (bunny_70k, 70k faces) takes about
 // a second in the opt-level-1 test build.
 reference_tests! {
     plane_jit_17 => "plane_jit_17";

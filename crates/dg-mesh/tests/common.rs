@@ -20,15 +20,3 @@ macro_rules! real_tests {
         }
     };
 }
-
-/// Location of the shared test data, if present.
-#[allow(dead_code)]
-pub fn shared_data() -> Option<std::path::PathBuf> {
-    let p = std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data"));
-    if p.is_dir() {
-        Some(p)
-    } else {
-        eprintln!("skipping: shared test data not found at {}", p.display());
-        None
-    }
-}

@@ -1,4 +1,4 @@
-//! The shared test meshes: topology agrees with `meshes.csv`, fans and polar coordinates
+//! The repository's test meshes (`data/meshes`): topology agrees with `meshes.csv`, fans and polar coordinates
 //! satisfy their invariants, and the flat/developable meshes map isometrically.
 
 use crate::polar::{assert_flat_isometry, assert_isometry};
@@ -8,19 +8,17 @@ use dg_mesh::io::read_mesh;
 use dg_mesh::polar::{PolarCoordinates, PolarStatus};
 use dg_mesh::{TriMesh, VertexId};
 
-/// Rows of `meshes.csv` as (name, column → value) maps; `None` when the data is absent.
-fn mesh_table() -> Option<(
-    std::path::PathBuf,
-    Vec<std::collections::HashMap<String, String>>,
-)> {
-    let dir = crate::common::shared_data()?.join("meshes");
-    let Ok(csv) = std::fs::read_to_string(dir.join("meshes.csv")) else {
-        eprintln!("skipping: {} not found", dir.join("meshes.csv").display());
-        return None;
-    };
+/// Rows of `meshes.csv` as (name, column → value) maps.
+fn mesh_table() -> Vec<std::collections::HashMap<String, String>> {
+    let csv = dg_testdata::read_to_string("meshes/meshes.csv");
     let mut lines = csv.lines();
-    let header: Vec<String> = lines.next()?.split(',').map(str::to_owned).collect();
-    let rows = lines
+    let header: Vec<String> = lines
+        .next()
+        .expect("meshes.csv has a header")
+        .split(',')
+        .map(str::to_owned)
+        .collect();
+    lines
         .map(|l| {
             header
                 .iter()
@@ -28,24 +26,21 @@ fn mesh_table() -> Option<(
                 .zip(l.split(',').map(str::to_owned))
                 .collect()
         })
-        .collect();
-    Some((dir, rows))
+        .collect()
 }
 
-fn load(dir: &std::path::Path, name: &str) -> TriMesh<f64> {
-    read_mesh::<f64>(dir.join(format!("{name}.obj")))
+fn load(name: &str) -> TriMesh<f64> {
+    read_mesh::<f64>(dg_testdata::path(&format!("meshes/{name}.obj")))
         .unwrap_or_else(|e| panic!("{e}"))
         .mesh
 }
 
 #[test]
-fn shared_meshes_topology_matches_table() {
-    let Some((dir, rows)) = mesh_table() else {
-        return;
-    };
+fn test_meshes_topology_matches_table() {
+    let rows = mesh_table();
     for row in &rows {
         let name = &row["name"];
-        let mesh = load(&dir, name);
+        let mesh = load(name);
         let topo = mesh.topology();
         let num = |c: &str| row[c].parse::<usize>().unwrap();
         assert_eq!(topo.n_edges(), num("edges"), "{name}");
@@ -81,11 +76,10 @@ fn shared_meshes_topology_matches_table() {
 }
 
 #[test]
-fn shared_flat_meshes_map_isometrically() {
-    let Some((dir, _)) = mesh_table() else { return };
-    assert_flat_isometry(&load(&dir, "plane_jit_17"));
+fn flat_test_meshes_map_isometrically() {
+    assert_flat_isometry(&load("plane_jit_17"));
     // prism_24x33: every vertex is on one of the 24 vertical edges (circumradius 1).
-    let prism = load(&dir, "prism_24x33");
+    let prism = load("prism_24x33");
     let n_sides = 24i64;
     let side = 2.0 * (std::f64::consts::PI / n_sides as f64).sin();
     let edge_of = |v: VertexId| {
@@ -102,15 +96,13 @@ fn shared_flat_meshes_map_isometrically() {
 }
 
 #[test]
-fn generators_reproduce_the_shared_regular_meshes() {
-    let Some((dir, rows)) = mesh_table() else {
-        return;
-    };
+fn generators_reproduce_the_regular_test_meshes() {
+    let rows = mesh_table();
     let row = |name: &str| rows.iter().find(|r| r["name"] == name).unwrap();
     for level in 0..4u32 {
         let name = format!("icosphere_L{level}");
         let ours = dg_mesh::generators::icosphere::<f64>(level, 1.0).unwrap();
-        let theirs = load(&dir, &name);
+        let theirs = load(&name);
         assert_eq!(
             (ours.n_vertices(), ours.n_faces()),
             (theirs.n_vertices(), theirs.n_faces())
@@ -125,7 +117,7 @@ fn generators_reproduce_the_shared_regular_meshes() {
     }
     // Same layout as torus_reg_20x8: vertex (i, j) has id i·nv + j.
     let ours = dg_mesh::generators::torus::<f64>(1.0, 0.4, 20, 8).unwrap();
-    let theirs = load(&dir, "torus_reg_20x8");
+    let theirs = load("torus_reg_20x8");
     for (a, b) in ours.positions().iter().zip(theirs.positions()) {
         assert!((a - b).norm() < 1e-15);
     }

@@ -768,15 +768,8 @@ fn every_valid_fuzz_seed_file_reads() {
 }
 
 #[test]
-fn shared_meshes_load_with_their_listed_counts() {
-    let Some(data) = crate::common::shared_data() else {
-        return;
-    };
-    let dir = data.join("meshes");
-    let Ok(csv) = std::fs::read_to_string(dir.join("meshes.csv")) else {
-        eprintln!("skipping: {} not found", dir.join("meshes.csv").display());
-        return;
-    };
+fn test_meshes_load_with_their_listed_counts() {
+    let csv = dg_testdata::read_to_string("meshes/meshes.csv");
     let mut header = csv.lines().next().unwrap().split(',');
     let column = |name: &str, header: &mut std::str::Split<'_, char>| {
         header.position(|h| h == name).unwrap()
@@ -789,7 +782,7 @@ fn shared_meshes_load_with_their_listed_counts() {
     let mut n_meshes = 0;
     for row in csv.lines().skip(1) {
         let fields: Vec<&str> = row.split(',').collect();
-        let path = dir.join(format!("{}.obj", fields[0]));
+        let path = dg_testdata::path(&format!("meshes/{}.obj", fields[0]));
         let loaded = read_mesh::<f64>(&path).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(
             loaded.mesh.n_vertices(),
@@ -811,7 +804,7 @@ fn shared_meshes_load_with_their_listed_counts() {
         );
         assert_eq!(
             loaded.report.ignored_lines, 0,
-            "the shared OBJ files hold only comments, v and f"
+            "the test OBJ files hold only comments, v and f"
         );
         n_meshes += 1;
     }

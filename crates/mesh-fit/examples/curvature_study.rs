@@ -1,42 +1,16 @@
-//! Compares the stencil policies and row weightings on the shared test meshes against the
-//! closed-form curvatures and the libigl reference (`/work/shared/data/curvature`).
+//! Compares the stencil policies and row weightings on the repository's test meshes against
+//! the closed-form curvatures and the libigl reference values (`data/curvature`).
 //!
-//! Run: `cargo run --release -p mesh-fit --example curvature_study [DATA_DIR]`.
+//! Run: `cargo run --release -p mesh-fit --example curvature_study`.
 
-use std::path::{Path, PathBuf};
-
+use dg_testdata::Csv;
 use mesh_fit::{FitOptions, RowWeighting, StencilPolicy, fit_mesh_with};
-
-fn read_csv(path: &Path) -> Option<(Vec<String>, Vec<Vec<f64>>)> {
-    let text = std::fs::read_to_string(path).ok()?;
-    let mut lines = text.lines();
-    let header: Vec<String> = lines.next()?.split(',').map(str::to_owned).collect();
-    let rows = lines
-        .map(|l| {
-            l.split(',')
-                .map(|x| x.parse().unwrap_or(f64::NAN))
-                .collect()
-        })
-        .collect();
-    Some((header, rows))
-}
-
-fn column(header: &[String], rows: &[Vec<f64>], name: &str) -> Vec<f64> {
-    let c = header.iter().position(|h| h == name).expect("column");
-    rows.iter().map(|r| r[c]).collect()
-}
 
 fn mean_abs(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| (x - y).abs()).sum::<f64>() / a.len() as f64
 }
 
 fn main() {
-    let data = std::env::args()
-        .nth(1)
-        .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data"))
-        });
     let meshes = [
         "icosphere_L2",
         "icosphere_L3",
@@ -75,22 +49,17 @@ fn main() {
         "mean |error| of K and H (k1, k2 in the second table line); igl r5 / r2 are the peers"
     );
     for name in meshes {
-        let mesh_path = data.join("meshes").join(format!("{name}.obj"));
-        let Ok(loaded) = dg_mesh::io::read_mesh::<f64>(&mesh_path) else {
-            println!("{name}: missing, skipped");
-            continue;
-        };
-        let mesh = loaded.mesh;
-        let Some((h, rows)) = read_csv(&data.join("curvature").join(format!("{name}.csv"))) else {
-            continue;
-        };
-        let (k1x, k2x) = (column(&h, &rows, "k1_exact"), column(&h, &rows, "k2_exact"));
+        let mesh = dg_mesh::io::read_mesh::<f64>(dg_testdata::path(&format!("meshes/{name}.obj")))
+            .expect("test mesh reads")
+            .mesh;
+        let csv = Csv::read(&format!("curvature/{name}.csv"));
+        let (k1x, k2x) = (csv.column("k1_exact"), csv.column("k2_exact"));
         let kx: Vec<f64> = k1x.iter().zip(&k2x).map(|(a, b)| a * b).collect();
         let hx: Vec<f64> = k1x.iter().zip(&k2x).map(|(a, b)| (a + b) / 2.0).collect();
         let mut line = format!("{name:18}");
         for (tag, r) in [("igl_k", ""), ("igl_r2_k", "r2")] {
-            let k1 = column(&h, &rows, &format!("{tag}1"));
-            let k2 = column(&h, &rows, &format!("{tag}2"));
+            let k1 = csv.column(&format!("{tag}1"));
+            let k2 = csv.column(&format!("{tag}2"));
             let k: Vec<f64> = k1.iter().zip(&k2).map(|(a, b)| a * b).collect();
             let hh: Vec<f64> = k1.iter().zip(&k2).map(|(a, b)| (a + b) / 2.0).collect();
             line += &format!(

@@ -32,7 +32,7 @@
 //! [`StencilPolicy::OneRing`] is the paper's stencil; [`StencilPolicy::Auto`] grows it to the
 //! 2-ring where it has fewer than 5 points or is ill-conditioned; [`StencilPolicy::TwoRing`]
 //! always uses the 2-ring. Mean absolute errors at the vertices of the shared test meshes
-//! (`shared/data/curvature`, closed-form truth), `K` / `H`:
+//! (`data/curvature`, closed-form truth), `K` / `H`:
 //!
 //! | mesh | paper (1-ring, uniform) | 2-ring, uniform | **2-ring, Gaussian (default)** | libigl r=2 | libigl r=5 |
 //! |---|---|---|---|---|---|

@@ -1,9 +1,10 @@
 //! Curvature accuracy on spheres and tori against closed forms and the libigl reference.
 
 use crate::for_each_real;
-use crate::support::{Csv, data_dir, mean_abs_diff, orders};
+use crate::support::{mean_abs_diff, orders};
 use dg_core::{AnalyticSurface, Real, Sphere, Torus, Vector3, lit, to_f64};
 use dg_mesh::{TriMesh, generators, generators::Jitter};
+use dg_testdata::Csv;
 use mesh_fit::{FitOptions, MeshFit, fit_mesh, fit_mesh_with};
 
 /// Mean absolute errors of (K, H, k1, k2) at the vertices against a closed form.
@@ -59,7 +60,7 @@ fn print_ladder(name: &str, h: &[f64], errors: &[[f64; 4]]) {
 /// The fit is second-order accurate on regular meshes (order 2 expected, 1.8 asserted). On
 /// jittered meshes the 2-ring placement and the discrete log map are only first-order
 /// consistent with the smooth geodesic polar map, so order 1 is asserted (the peers behave
-/// the same on these meshes, see shared/data/README.md).
+/// the same on these meshes, see data/README.md).
 fn assert_converges(name: &str, h: &[f64], errors: &[[f64; 4]], min_order: f64) {
     for q in 0..4 {
         let col: Vec<f64> = errors.iter().map(|e| e[q]).collect();
@@ -122,27 +123,22 @@ for_each_real!(ladders {
     }
 });
 
-/// Our errors against libigl's `principal_curvature` (radius 5 and 2) on every shared mesh
+/// Our errors against libigl's `principal_curvature` (radius 5 and 2) on every test mesh
 /// with closed-form curvatures: the target is to be more accurate at every resolution.
 #[test]
-fn more_accurate_than_libigl_on_the_shared_meshes() {
-    let Some(data) = data_dir() else { return };
-    let mut names: Vec<String> = std::fs::read_dir(data.join("curvature"))
-        .unwrap()
-        .filter_map(|e| e.ok()?.file_name().into_string().ok())
-        .filter_map(|n| n.strip_suffix(".csv").map(str::to_owned))
-        .collect();
-    names.sort();
+fn more_accurate_than_libigl_on_the_test_meshes() {
+    let names = dg_testdata::list("curvature", "csv");
     let mut compared = 0;
     let mut misses = Vec::new();
     for name in names {
-        let csv = Csv::read(&data.join("curvature").join(format!("{name}.csv"))).unwrap();
-        let Some(k1x) = csv.column("k1_exact") else {
+        let csv = Csv::read(&format!("curvature/{name}.csv"));
+        if !csv.has_column("k1_exact") {
             continue;
-        };
-        let k2x = csv.column("k2_exact").unwrap();
+        }
+        let (k1x, k2x) = (csv.column("k1_exact"), csv.column("k2_exact"));
         let loaded =
-            dg_mesh::io::read_mesh::<f64>(data.join("meshes").join(format!("{name}.obj"))).unwrap();
+            dg_mesh::io::read_mesh::<f64>(dg_testdata::path(&format!("meshes/{name}.obj")))
+                .unwrap();
         let mesh = loaded.mesh;
         let kx: Vec<f64> = k1x.iter().zip(&k2x).map(|(a, b)| a * b).collect();
         let hx: Vec<f64> = k1x.iter().zip(&k2x).map(|(a, b)| (a + b) / 2.0).collect();
@@ -170,14 +166,8 @@ fn more_accurate_than_libigl_on_the_shared_meshes() {
         };
         let ours = ours_for(&FitOptions::default());
         let paper = ours_for(&FitOptions::paper());
-        let igl5 = errors_of(
-            &csv.column("igl_k1").unwrap(),
-            &csv.column("igl_k2").unwrap(),
-        );
-        let igl2 = errors_of(
-            &csv.column("igl_r2_k1").unwrap(),
-            &csv.column("igl_r2_k2").unwrap(),
-        );
+        let igl5 = errors_of(&csv.column("igl_k1"), &csv.column("igl_k2"));
+        let igl2 = errors_of(&csv.column("igl_r2_k1"), &csv.column("igl_r2_k2"));
         println!("{name:18}        K          H          k1         k2");
         for (label, e) in [
             ("ours (default)", ours),
@@ -212,8 +202,7 @@ fn more_accurate_than_libigl_on_the_shared_meshes() {
 /// The scanned bunny (slivers down to 0.48°) is fitted at every vertex without NaN.
 #[test]
 fn bunny_is_fitted_everywhere() {
-    let Some(data) = data_dir() else { return };
-    let mesh = dg_mesh::io::read_mesh::<f64>(data.join("meshes/bunny_70k.obj"))
+    let mesh = dg_mesh::io::read_mesh::<f64>(dg_testdata::path("meshes/bunny_70k.obj"))
         .unwrap()
         .mesh;
     let fit = fit_mesh(&mesh);

@@ -1,9 +1,10 @@
 //! The sparse Laplace–Beltrami operator: spherical harmonics, the cotangent reference, Poisson.
 
 use crate::for_each_real;
-use crate::support::{Csv, data_dir, exact_tol, orders};
+use crate::support::{exact_tol, orders};
 use dg_core::{AmbientField, Polynomial3, Real, Vector3, lit, to_f64};
 use dg_mesh::{TriMesh, generators};
+use dg_testdata::Csv;
 use mesh_fit::{FitOptions, fit_mesh, fit_mesh_with, solve_poisson, sparse_mul_vec};
 
 /// `max_i |(L Y)_i + l(l+1)/R² Y_i| / (l(l+1)/R² max_i |Y_i|)` for `Y = Re (x + iy)^l`.
@@ -74,19 +75,15 @@ for_each_real!(harmonics {
     }
 });
 
-/// Against the cotangent Laplacian `M⁻¹ L` of libigl on the shared icosphere_L2.
+/// Against the cotangent Laplacian `M⁻¹ L` of libigl on the test mesh icosphere_L2.
 #[test]
 fn more_accurate_than_cotan_on_icosphere_l2() {
-    let Some(data) = data_dir() else { return };
-    let mesh = dg_mesh::io::read_mesh::<f64>(data.join("meshes/icosphere_L2.obj"))
+    let mesh = dg_mesh::io::read_mesh::<f64>(dg_testdata::path("meshes/icosphere_L2.obj"))
         .unwrap()
         .mesh;
     let n = mesh.n_vertices();
-    let triplets = Csv::read(&data.join("cotan/icosphere_L2_L.csv")).unwrap();
-    let mass = Csv::read(&data.join("cotan/icosphere_L2_M.csv"))
-        .unwrap()
-        .column("mass")
-        .unwrap();
+    let triplets = Csv::read("cotan/icosphere_L2_L.csv");
+    let mass = Csv::read("cotan/icosphere_L2_M.csv").column("mass");
     let mut tri = sprs::TriMat::new((n, n));
     for r in &triplets.rows {
         tri.add_triplet(r[0] as usize, r[1] as usize, r[2] / mass[r[0] as usize]);

@@ -1,6 +1,4 @@
-//! Shared helpers: tolerances, shared data, the f32/f64 test macro.
-
-use std::path::PathBuf;
+//! Shared helpers: tolerances, the f32/f64 test macro.
 
 use dg_core::{Real, epsilon, to_f64};
 
@@ -8,44 +6,6 @@ use dg_core::{Real, epsilon, to_f64};
 /// condition number of the fits involved (the pseudo-inverse amplifies round-off by κ).
 pub fn exact_tol<T: Real>(condition: f64, scale: f64) -> f64 {
     64.0 * condition.max(1.0) * to_f64(epsilon::<T>()) * scale.max(1.0)
-}
-
-/// The shared data directory, or `None` (with a printed reason) when absent.
-pub fn data_dir() -> Option<PathBuf> {
-    let dir = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data"));
-    if dir.join("README.md").exists() {
-        Some(dir)
-    } else {
-        println!("skipped: shared data not found at {}", dir.display());
-        None
-    }
-}
-
-/// A CSV file with one header line: column names and rows of numbers.
-pub struct Csv {
-    pub header: Vec<String>,
-    pub rows: Vec<Vec<f64>>,
-}
-
-impl Csv {
-    pub fn read(path: &std::path::Path) -> Option<Self> {
-        let text = std::fs::read_to_string(path).ok()?;
-        let mut lines = text.lines();
-        let header = lines.next()?.split(',').map(str::to_owned).collect();
-        let rows = lines
-            .map(|l| {
-                l.split(',')
-                    .map(|x| x.parse().unwrap_or(f64::NAN))
-                    .collect()
-            })
-            .collect();
-        Some(Self { header, rows })
-    }
-
-    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
-        let c = self.header.iter().position(|h| h == name)?;
-        Some(self.rows.iter().map(|r| r[c]).collect())
-    }
 }
 
 pub fn mean_abs_diff(a: &[f64], b: &[f64]) -> f64 {
