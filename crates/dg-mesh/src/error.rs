@@ -142,6 +142,25 @@ pub enum MeshError {
         /// The degenerate face.
         face: FaceId,
     },
+    /// Edge lengths given for an intrinsic geometry are unusable: not finite, negative, or
+    /// violating the triangle inequality on a face.
+    #[error("{face} has edge lengths {lengths:?} that do not form a triangle")]
+    InvalidEdgeLengths {
+        /// The offending face.
+        face: FaceId,
+        /// Its three edge lengths (corner 0→1, 1→2, 2→0), converted to `f64`.
+        lengths: [f64; 3],
+    },
+    /// A slice given for the elements of a mesh has the wrong length.
+    #[error("{what}: {found} values given for {expected} elements")]
+    LengthMismatch {
+        /// What the slice holds.
+        what: &'static str,
+        /// The number of elements expected.
+        expected: usize,
+        /// The number given.
+        found: usize,
+    },
     /// A generator received a parameter outside its domain.
     #[error("invalid generator parameter `{name}` = {value}: expected {expected}")]
     InvalidParameter {

@@ -61,6 +61,55 @@ define_id!(
     EdgeId,
     "edge "
 );
+define_id!(
+    /// Id of a half-edge: `3f + k` runs from corner `k` to corner `k + 1 (mod 3)` of face `f`,
+    /// with the face on its left. Next, previous and face are arithmetic
+    /// ([`HalfEdgeId::next`], [`HalfEdgeId::face`]); the twin is in the
+    /// [`Topology`](crate::Topology).
+    ///
+    /// ```
+    /// use dg_mesh::{FaceId, HalfEdgeId};
+    /// let h = HalfEdgeId::of_face(FaceId(4), 2);
+    /// assert_eq!((h.index(), h.face(), h.corner()), (14, FaceId(4), 2));
+    /// assert_eq!(h.next(), HalfEdgeId(12));
+    /// assert_eq!(h.prev(), HalfEdgeId(13));
+    /// ```
+    HalfEdgeId,
+    "half-edge "
+);
+
+impl HalfEdgeId {
+    /// The half-edge of face `f` leaving its corner `k` (`k < 3`).
+    #[inline(always)]
+    pub fn of_face(f: FaceId, k: usize) -> Self {
+        debug_assert!(k < 3, "corner {k} out of range 0..3");
+        Self(3 * f.0 + k as u32)
+    }
+
+    /// The face on the left of the half-edge.
+    #[inline(always)]
+    pub fn face(self) -> FaceId {
+        FaceId(self.0 / 3)
+    }
+
+    /// The corner of [`face`](Self::face) the half-edge leaves (0, 1 or 2).
+    #[inline(always)]
+    pub fn corner(self) -> usize {
+        (self.0 % 3) as usize
+    }
+
+    /// The next half-edge of the same face (counter-clockwise).
+    #[inline(always)]
+    pub fn next(self) -> Self {
+        if self.0 % 3 == 2 { Self(self.0 - 2) } else { Self(self.0 + 1) }
+    }
+
+    /// The previous half-edge of the same face.
+    #[inline(always)]
+    pub fn prev(self) -> Self {
+        if self.0.is_multiple_of(3) { Self(self.0 + 2) } else { Self(self.0 - 1) }
+    }
+}
 
 macro_rules! define_container {
     ($(#[$doc:meta])* $name:ident, $id:ident) => {

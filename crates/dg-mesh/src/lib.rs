@@ -76,6 +76,7 @@
 //! ```
 #![deny(missing_docs)]
 
+mod csr;
 mod error;
 pub mod generators;
 mod ids;
@@ -85,8 +86,9 @@ pub mod polar;
 mod surface_point;
 mod topology;
 
+pub use csr::Csr;
 pub use error::{BarycentricProblem, MeshError};
-pub use ids::{EdgeId, FaceData, FaceId, VertexData, VertexId};
+pub use ids::{EdgeId, FaceData, FaceId, HalfEdgeId, VertexData, VertexId};
 pub use mesh::{MeshReport, NEAR_DEGENERATE_ANGLE_DEGREES, TriMesh};
 pub use surface_point::{SurfaceLocation, SurfacePoint, barycentric_tolerance};
 pub use topology::Topology;
