@@ -79,7 +79,9 @@
 mod csr;
 mod error;
 pub mod generators;
+mod halfedge;
 mod ids;
+mod intrinsic;
 pub mod io;
 mod mesh;
 pub mod polar;
@@ -89,6 +91,7 @@ mod topology;
 pub use csr::Csr;
 pub use error::{BarycentricProblem, MeshError};
 pub use ids::{EdgeId, FaceData, FaceId, HalfEdgeId, VertexData, VertexId};
+pub use intrinsic::IntrinsicGeometry;
 pub use mesh::{MeshReport, NEAR_DEGENERATE_ANGLE_DEGREES, TriMesh};
 pub use surface_point::{SurfaceLocation, SurfacePoint, barycentric_tolerance};
 pub use topology::Topology;

@@ -18,7 +18,7 @@
 //! writing its own slice of the flat arrays, so the result is identical to a sequential build.
 //! Edges are numbered in half-edge order after a prefix sum over chunk counts.
 
-use crate::{EdgeId, FaceId, MeshError, VertexId};
+use crate::{EdgeId, FaceId, HalfEdgeId, MeshError, VertexId};
 use rayon::prelude::*;
 
 /// Marks "no half-edge" (boundary) in the twin array.
@@ -91,6 +91,8 @@ pub struct Topology {
     /// CSR offsets (n_vertices + 1) into `vertex_faces`.
     face_offsets: Vec<u32>,
     vertex_faces: Vec<FaceId>,
+    /// Parallel to `vertex_faces`: the half-edge leaving the vertex in that face.
+    vertex_out: Vec<HalfEdgeId>,
     /// CSR offsets (n_vertices + 1) into `fan`.
     fan_offsets: Vec<u32>,
     fan: Vec<VertexId>,
@@ -106,6 +108,7 @@ struct FanBlock<'a> {
     first: usize,
     end: usize,
     faces: &'a mut [FaceId],
+    out: &'a mut [HalfEdgeId],
     fan: &'a mut [VertexId],
 }
 
@@ -247,16 +250,20 @@ impl Topology {
             fan_offsets[v + 1] = fan_offsets[v] + deg + u32::from(boundary[v]);
         }
         let mut vertex_faces = vec![FaceId(0); nh];
+        let mut vertex_out = vec![HalfEdgeId(0); nh];
         let mut fan = vec![VertexId(0); fan_offsets[n_vertices] as usize];
         let mut blocks = Vec::with_capacity(n_vertices / VERTEX_BLOCK + 1);
         {
             let (mut faces_rest, mut fan_rest) = (&mut vertex_faces[..], &mut fan[..]);
+            let mut out_rest = &mut vertex_out[..];
             let mut first = 0;
             while first < n_vertices {
                 let end = (first + VERTEX_BLOCK).min(n_vertices);
                 let n_f = (offsets[end] - offsets[first]) as usize;
                 let n_n = (fan_offsets[end] - fan_offsets[first]) as usize;
                 let (bf, rf) = std::mem::take(&mut faces_rest).split_at_mut(n_f);
+                let (bo, ro) = std::mem::take(&mut out_rest).split_at_mut(n_f);
+                out_rest = ro;
                 let (bn, rn) = std::mem::take(&mut fan_rest).split_at_mut(n_n);
                 faces_rest = rf;
                 fan_rest = rn;
@@ -264,6 +271,7 @@ impl Topology {
                     first,
                     end,
                     faces: bf,
+                    out: bo,
                     fan: bn,
                 });
                 first = end;
@@ -281,6 +289,7 @@ impl Topology {
                     let is_boundary = boundary[v];
                     let n_fan = deg + usize::from(is_boundary);
                     let fs = &mut block.faces[f_pos..f_pos + deg];
+                    let os = &mut block.out[f_pos..f_pos + deg];
                     let ns = &mut block.fan[n_pos..n_pos + n_fan];
                     f_pos += deg;
                     n_pos += n_fan;
@@ -299,6 +308,7 @@ impl Topology {
                     let mut count = 0;
                     let ok = loop {
                         fs[count] = FaceId(entries[i][0] / 3);
+                        os[count] = HalfEdgeId(entries[i][0]);
                         ns[count] = VertexId(entries[i][1]);
                         count += 1;
                         // The next half-edge counter-clockwise is v→c, the twin of c→v.
@@ -453,6 +463,7 @@ impl Topology {
             edge_vertices,
             face_offsets: out_offsets,
             vertex_faces,
+            vertex_out,
             fan_offsets,
             fan,
             boundary,
@@ -502,6 +513,52 @@ impl Topology {
     pub fn vertex_faces(&self, v: VertexId) -> &[FaceId] {
         let i = v.index();
         &self.vertex_faces[self.face_offsets[i] as usize..self.face_offsets[i + 1] as usize]
+    }
+
+    /// The half-edges leaving `v`, counter-clockwise, parallel to
+    /// [`vertex_faces`](Self::vertex_faces): entry `m` runs from `v` to `fan[m]` in face `m`
+    /// (so its [`corner`](HalfEdgeId::corner) is the corner of `v` in that face).
+    ///
+    /// # Panics
+    /// If `v` is not a vertex of the mesh.
+    pub fn vertex_half_edges(&self, v: VertexId) -> &[HalfEdgeId] {
+        let i = v.index();
+        &self.vertex_out[self.face_offsets[i] as usize..self.face_offsets[i + 1] as usize]
+    }
+
+    /// The opposite half-edge of `h` (same edge, other face, other direction), or `None` on
+    /// the boundary.
+    ///
+    /// # Panics
+    /// If `h` is not a half-edge of the mesh (`h.index() >= 3 · n_faces`).
+    #[inline]
+    pub fn twin(&self, h: HalfEdgeId) -> Option<HalfEdgeId> {
+        let t = self.twin[h.index()];
+        (t != NONE).then_some(HalfEdgeId(t))
+    }
+
+    /// The undirected edge of half-edge `h`.
+    ///
+    /// # Panics
+    /// If `h` is not a half-edge of the mesh.
+    #[inline]
+    pub fn half_edge_edge(&self, h: HalfEdgeId) -> EdgeId {
+        EdgeId(self.he_edge[h.index()])
+    }
+
+    /// The first half-edge of edge `e` (the one of its first face, see
+    /// [`edge_faces`](Self::edge_faces)).
+    ///
+    /// # Panics
+    /// If `e` is not an edge of the mesh.
+    #[inline]
+    pub fn edge_half_edge(&self, e: EdgeId) -> HalfEdgeId {
+        HalfEdgeId(self.edge_he[e.index()])
+    }
+
+    /// Number of half-edges (`3 · n_faces`).
+    pub fn n_half_edges(&self) -> usize {
+        3 * self.n_faces
     }
 
     /// Number of faces around `v` (equal to the number of neighbours for an interior vertex,

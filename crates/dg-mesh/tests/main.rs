@@ -3,6 +3,7 @@
 mod common;
 mod data;
 mod generators;
+mod intrinsic;
 mod io;
 mod polar;
 mod properties;

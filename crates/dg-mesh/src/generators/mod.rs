@@ -22,6 +22,9 @@
 //! | [`cylinder`] | open cylinder of radius `ρ`, `z ∈ [0, h]` | two loops |
 //! | [`prism`] | open lateral surface of a regular `n`-gon prism | two loops |
 //!
+//! [`loop_subdivide`] refines any mesh by one step of Loop subdivision (the large benchmark
+//! meshes are the test bunny subdivided once and twice).
+//!
 //! ```
 //! use dg_mesh::generators::{self, Jitter};
 //! let sphere = generators::icosphere::<f64>(2, 1.0)?;
@@ -37,6 +40,7 @@
 mod delaunay;
 mod grid;
 mod jitter;
+mod loop_subdivision;
 mod sphere;
 
 pub use delaunay::planar_delaunay;
@@ -44,6 +48,7 @@ pub use grid::{
     cylinder, cylinder_with, planar_grid, planar_grid_with, prism, prism_with, torus, torus_with,
 };
 pub use jitter::Jitter;
+pub use loop_subdivision::loop_subdivide;
 pub use sphere::{
     MAX_ICOSPHERE_LEVEL, ellipsoid, ellipsoid_with, icosphere, icosphere_with, uv_sphere,
     uv_sphere_with,
