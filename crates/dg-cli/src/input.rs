@@ -249,9 +249,9 @@ pub fn parse_size(text: &str) -> Result<(u32, u32), InputError> {
     let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
     let w: u32 = w.trim().parse().map_err(|_| bad())?;
     let h: u32 = h.trim().parse().map_err(|_| bad())?;
-    let max = crate::render::MAX_IMAGE_SIDE;
+    let max = dg_render::MAX_IMAGE_SIDE;
     let pixels = u64::from(w) * u64::from(h);
-    if (1..=max).contains(&w) && (1..=max).contains(&h) && pixels <= crate::render::MAX_PIXELS {
+    if (1..=max).contains(&w) && (1..=max).contains(&h) && pixels <= dg_render::MAX_PIXELS {
         Ok((w, h))
     } else {
         Err(bad())

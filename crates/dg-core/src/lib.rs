@@ -56,8 +56,8 @@ pub mod ambient;
 pub mod error;
 pub mod jet;
 pub mod operators;
-pub mod param;
 pub mod parallelism;
+pub mod param;
 pub mod quadric;
 pub mod real;
 pub mod surfaces;
@@ -71,8 +71,8 @@ pub use operators::{
     Christoffel, Curvature, FieldOperators, HessianEigen, JetGeometry, PrincipalCurvatures,
     TangentFieldJet,
 };
-pub use param::{LocalField, LocalParametrization};
 pub use parallelism::Parallelism;
+pub use param::{LocalField, LocalParametrization};
 pub use quadric::{AffineMap2, QuadraticField, Quadric};
 pub use real::{Real, epsilon, from_usize, lit, to_f64};
 pub use surfaces::{

@@ -249,7 +249,12 @@ mod tests {
         for i in 0..n {
             assert_eq!(a.row_len(i), (i * 7) % 13);
             assert_eq!(ya[i], 2 * i);
-            assert!(a.row(i).iter().enumerate().all(|(k, &x)| x == (i * 31 + k) as u64));
+            assert!(
+                a.row(i)
+                    .iter()
+                    .enumerate()
+                    .all(|(k, &x)| x == (i * 31 + k) as u64)
+            );
         }
         assert_eq!(a.rows().count(), n);
     }

@@ -101,13 +101,21 @@ impl HalfEdgeId {
     /// The next half-edge of the same face (counter-clockwise).
     #[inline(always)]
     pub fn next(self) -> Self {
-        if self.0 % 3 == 2 { Self(self.0 - 2) } else { Self(self.0 + 1) }
+        if self.0 % 3 == 2 {
+            Self(self.0 - 2)
+        } else {
+            Self(self.0 + 1)
+        }
     }
 
     /// The previous half-edge of the same face.
     #[inline(always)]
     pub fn prev(self) -> Self {
-        if self.0.is_multiple_of(3) { Self(self.0 + 2) } else { Self(self.0 - 1) }
+        if self.0.is_multiple_of(3) {
+            Self(self.0 + 2)
+        } else {
+            Self(self.0 - 1)
+        }
     }
 }
 

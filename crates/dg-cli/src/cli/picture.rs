@@ -2,9 +2,9 @@
 //! and glyphs, built from the evaluators of mesh-blend, and side-by-side panels.
 
 use anyhow::{Context, Result, bail};
-use dg_cli::render::font::{cap_height, draw_text, text_width};
-use dg_cli::render::{Glyph, GlyphShape, Image, Scene, Values, WHITE};
 use dg_core::{FieldOperators, Vector3};
+use dg_render::font::{cap_height, draw_text, text_width};
+use dg_render::{Glyph, GlyphShape, Image, Scene, Values, WHITE};
 use mesh_blend::{
     Execution, PointEvaluation, PoissonOptions, PoissonTarget, poisson_disk_samples,
     reconstruct_mesh,

@@ -17,12 +17,12 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use dg_cli::render::{ColourMapChoice, Projection, RenderOptions, UpAxis, View};
 use dg_core::{Sphere, Vector3};
 use dg_geodesic::{GeodesicSolver, GeodesicSource};
 use dg_mesh::generators::{self, Jitter};
 use dg_mesh::io::{WriteOptions, write_mesh};
 use dg_mesh::{TriMesh, VertexId};
+use dg_render::{ColourMapChoice, Projection, RenderOptions, UpAxis, View};
 use mesh_blend::{Execution, PointEvaluation, PoissonOptions, PoissonTarget, poisson_disk_samples};
 
 use crate::cli::Globals;
@@ -244,9 +244,9 @@ fn common_range(drawings: &[&Drawing]) -> Option<(f64, f64)> {
     }
 }
 
-fn panel(drawing: &Drawing, options: &RenderOptions) -> Result<dg_cli::render::Image> {
+fn panel(drawing: &Drawing, options: &RenderOptions) -> Result<dg_render::Image> {
     let scene = drawing.scene();
-    Ok(dg_cli::render::render(&scene, options)?.image)
+    Ok(dg_render::render(&scene, options)?.image)
 }
 
 fn write_ply(path: &Path, drawing: &Drawing, name: &str) -> Result<()> {

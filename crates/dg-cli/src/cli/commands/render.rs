@@ -8,7 +8,7 @@
 
 use anyhow::{Context, Result};
 use dg_cli::input::Quantity;
-use dg_cli::render::{ColourMapChoice, Projection, RenderOptions, UpAxis, View, render};
+use dg_render::{ColourMapChoice, Projection, RenderOptions, UpAxis, View, render};
 
 use super::field::field_values;
 use crate::cli::Globals;

@@ -335,7 +335,7 @@ fn corner_values(scene: &Scene, t: usize) -> Option<[f64; 3]> {
 ///
 /// # Example
 /// ```
-/// use dg_cli::render::{render, RenderOptions, Scene, Values};
+/// use dg_render::{render, RenderOptions, Scene, Values};
 /// let positions = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
 /// let values = [0.0, 1.0, 2.0];
 /// let scene = Scene { positions: &positions, triangles: &[[0, 1, 2]],
