@@ -14,7 +14,8 @@
 //! | `y` | x | −z | from +z, x right, y up |
 //! | `x` | y | z | from −z, y right, x up |
 
-use super::RenderError;
+use crate::RenderError;
+use crate::vector::{add_scaled, cross, dot, neg, normalize, sub};
 
 /// The world axis that points up on the screen (at elevation < 90°).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -50,6 +51,18 @@ pub struct View {
     pub up: UpAxis,
 }
 
+impl View {
+    /// The view from `azimuth_deg` and `elevation_deg` (degrees) with `up` the world axis that
+    /// points up on the screen.
+    pub fn new(azimuth_deg: f64, elevation_deg: f64, up: UpAxis) -> Self {
+        Self {
+            azimuth_deg,
+            elevation_deg,
+            up,
+        }
+    }
+}
+
 impl Default for View {
     /// Azimuth 30°, elevation 20°, `z` up.
     fn default() -> Self {
@@ -64,10 +77,11 @@ impl Default for View {
 /// Kind of projection.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Projection {
-    /// Pinhole camera with the given vertical field of view in degrees (in `(0, 120]`).
+    /// Pinhole camera with the given field of view in degrees, in `(0, 120]` (angles below 1°
+    /// are drawn as 1°).
     Perspective {
         /// Field of view in degrees; the eye is placed at `R / sin(fov/2)` from the centre of the
-        /// bounding box, `R` its half-diagonal.
+        /// bounding box, `R` its half-diagonal, so the box fits the view in every direction.
         fov_deg: f64,
     },
     /// Parallel projection.
@@ -107,39 +121,17 @@ pub struct Camera {
     scene_radius: f64,
 }
 
-pub(crate) fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-pub(crate) fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-pub(crate) fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-pub(crate) fn add_scaled(a: [f64; 3], s: f64, b: [f64; 3]) -> [f64; 3] {
-    [a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]]
-}
-
-pub(crate) fn normalize(a: [f64; 3]) -> Option<[f64; 3]> {
-    let n = dot(a, a).sqrt();
-    (n > 0.0 && n.is_finite()).then(|| [a[0] / n, a[1] / n, a[2] / n])
-}
-
 impl Camera {
     /// Places a camera looking at the axis-aligned bounding box of `points` from `view`, and
     /// scales and centres the projected points to fill `viewport` less a relative `margin` on
     /// each side (e.g. 0.05).
     ///
     /// # Errors
-    /// [`RenderError::BadView`] if an angle is not finite; [`RenderError::EmptyMesh`] if
-    /// `points` is empty.
+    /// [`RenderError::BadView`] if an angle is not finite; [`RenderError::BadFieldOfView`] if
+    /// a perspective field of view is not in `(0, 120]`; [`RenderError::BadViewport`] unless the
+    /// viewport is finite with a positive size and `0 ≤ margin < ½`;
+    /// [`RenderError::EmptyMesh`] if `points` is empty; [`RenderError::NonFinitePosition`] if
+    /// a point has a NaN or infinite coordinate.
     pub fn frame(
         points: &[[f64; 3]],
         view: View,
@@ -152,6 +144,19 @@ impl Camera {
                 azimuth: view.azimuth_deg,
                 elevation: view.elevation_deg,
             });
+        }
+        if let Projection::Perspective { fov_deg } = projection
+            && !(fov_deg > 0.0 && fov_deg <= 120.0)
+        {
+            return Err(RenderError::BadFieldOfView { fov_deg });
+        }
+        let [x0, y0, w, h] = [viewport.x0, viewport.y0, viewport.width, viewport.height];
+        let finite = [x0, y0, w, h].iter().all(|v| v.is_finite());
+        if !(finite && w > 0.0 && h > 0.0 && (0.0..0.5).contains(&margin)) {
+            return Err(RenderError::BadViewport);
+        }
+        if let Some(vertex) = points.iter().position(|p| !p.iter().all(|x| x.is_finite())) {
+            return Err(RenderError::NonFinitePosition { vertex });
         }
         let first = *points.first().ok_or(RenderError::EmptyMesh)?;
         let (mut lo, mut hi) = (first, first);
@@ -181,7 +186,7 @@ impl Camera {
             right[c] = ca * a[c] + sa * b[c];
         }
         let up = cross(to_eye, right);
-        let forward = [-to_eye[0], -to_eye[1], -to_eye[2]];
+        let forward = neg(to_eye);
         let (perspective, distance) = match projection {
             Projection::Perspective { fov_deg } => {
                 let half = (fov_deg.clamp(1.0, 120.0) * 0.5).to_radians();
@@ -282,13 +287,9 @@ impl Camera {
     /// every point).
     pub fn towards_eye(&self, p: [f64; 3]) -> [f64; 3] {
         if self.perspective {
-            normalize(sub(self.eye, p)).unwrap_or([
-                -self.forward[0],
-                -self.forward[1],
-                -self.forward[2],
-            ])
+            normalize(sub(self.eye, p)).unwrap_or(neg(self.forward))
         } else {
-            [-self.forward[0], -self.forward[1], -self.forward[2]]
+            neg(self.forward)
         }
     }
 
@@ -437,5 +438,37 @@ mod tests {
             Camera::frame(&[], View::default(), Projection::Orthographic, VP, 0.0),
             Err(RenderError::EmptyMesh)
         ));
+        let flat = Viewport { height: 0.0, ..VP };
+        let nan = Viewport { x0: f64::NAN, ..VP };
+        for (viewport, margin) in [
+            (flat, 0.0),
+            (nan, 0.0),
+            (VP, 0.5),
+            (VP, -0.1),
+            (VP, f64::NAN),
+        ] {
+            assert!(matches!(
+                Camera::frame(
+                    &SQUARE,
+                    View::default(),
+                    Projection::Orthographic,
+                    viewport,
+                    margin
+                ),
+                Err(RenderError::BadViewport)
+            ));
+        }
+        let holed = [SQUARE[0], [f64::NAN, 0.0, 0.0]];
+        assert!(matches!(
+            Camera::frame(&holed, View::default(), Projection::Orthographic, VP, 0.0),
+            Err(RenderError::NonFinitePosition { vertex: 1 })
+        ));
+        for fov_deg in [0.0, -10.0, 121.0, f64::NAN, f64::INFINITY] {
+            let projection = Projection::Perspective { fov_deg };
+            assert!(matches!(
+                Camera::frame(&SQUARE, View::default(), projection, VP, 0.0),
+                Err(RenderError::BadFieldOfView { .. })
+            ));
+        }
     }
 }

@@ -1,9 +1,9 @@
 //! The colour bar: a vertical strip of the colour map with tick marks, numeric labels and the
 //! quantity's name.
 
-use super::colormap::ColourMap;
-use super::font::{cap_height, draw_text, text_width};
-use super::image::{Image, Rgb};
+use crate::colormap::ColourMap;
+use crate::font::{cap_height, draw_text, text_width};
+use crate::image::{Image, Rgb};
 
 /// Ticks at "nice" values `k·step` (step `1, 2` or `5 × 10^e`) inside `[lo, hi]`, aiming for
 /// about `target` ticks. Returns `(ticks, step)`; `ticks` is empty only if the interval is not

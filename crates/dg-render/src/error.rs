@@ -3,11 +3,14 @@
 use std::path::PathBuf;
 
 /// Why a picture could not be drawn or written.
+///
+/// Non-finite *values* and *normals* are not errors: they are drawn grey or flat-shaded and
+/// counted in the [`RenderReport`](crate::RenderReport).
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum RenderError {
-    /// The image size is zero or too large (more than [`MAX_IMAGE_SIDE`](super::MAX_IMAGE_SIDE)
-    /// pixels on a side or [`MAX_PIXELS`](super::MAX_PIXELS) in all). Choose a size such as
+    /// The image size is zero or too large (more than [`MAX_IMAGE_SIDE`](crate::MAX_IMAGE_SIDE)
+    /// pixels on a side or [`MAX_PIXELS`](crate::MAX_PIXELS) in all). Choose a size such as
     /// 1024×768.
     #[error(
         "image size {width}x{height} is not supported (each side 1..={max}, at most {max_pixels} pixels)"
@@ -22,7 +25,7 @@ pub enum RenderError {
         /// Largest supported pixel count.
         max_pixels: u64,
     },
-    /// More isolines were requested than [`MAX_ISOLINES`](super::MAX_ISOLINES).
+    /// More isolines were requested than [`MAX_ISOLINES`](crate::MAX_ISOLINES).
     #[error("{requested} isolines requested, at most {max} are supported")]
     TooManyIsolines {
         /// Requested count.
@@ -51,16 +54,16 @@ pub enum RenderError {
         /// Index of the vertex.
         vertex: usize,
     },
-    /// The number of values does not match the number of vertices (per-vertex values) or of
-    /// triangles (per-corner values).
-    #[error("{found} {what} values were given, but the mesh has {expected}")]
-    ValueCountMismatch {
-        /// `"per-vertex"` or `"per-corner"`.
+    /// A slice of the scene has the wrong length: per-vertex values or normals need one entry
+    /// per vertex, per-corner ones one entry per triangle.
+    #[error("{found} {what} were given, but the mesh needs {expected}")]
+    LengthMismatch {
+        /// What was given, e.g. `"per-vertex values"` or `"per-corner normals"`.
         what: &'static str,
-        /// Number of values given.
-        found: usize,
-        /// Number of vertices or triangles.
+        /// The required length (vertices or triangles).
         expected: usize,
+        /// The length given.
+        found: usize,
     },
     /// A glyph has a NaN or infinite anchor or axis.
     #[error("glyph {glyph} has a non-finite coordinate")]
@@ -84,8 +87,18 @@ pub enum RenderError {
         /// Elevation in degrees.
         elevation: f64,
     },
+    /// The perspective field of view is not in `(0, 120]` degrees.
+    #[error("field of view {fov_deg} degrees is not in (0, 120]")]
+    BadFieldOfView {
+        /// The requested angle in degrees.
+        fov_deg: f64,
+    },
+    /// A camera was asked to frame a viewport that is not finite, has no area, or a margin
+    /// outside `[0, ½)`.
+    #[error("the viewport or margin cannot hold a picture")]
+    BadViewport,
     /// Writing the PNG file failed.
-    #[error("cannot write {}: {source}", path.display())]
+    #[error("cannot write {}", path.display())]
     Io {
         /// The file being written.
         path: PathBuf,
@@ -93,6 +106,6 @@ pub enum RenderError {
         source: std::io::Error,
     },
     /// The PNG encoder failed.
-    #[error("PNG encoding failed: {0}")]
+    #[error("PNG encoding failed")]
     Png(#[from] png::EncodingError),
 }

@@ -4,7 +4,7 @@
 use std::collections::HashMap;
 use std::sync::OnceLock;
 
-use super::image::{Image, Rgb};
+use crate::image::{Image, Rgb};
 
 /// Width of a glyph cell in font pixels (without the one-pixel gap between characters).
 pub const GLYPH_WIDTH: u32 = 5;
@@ -163,8 +163,8 @@ pub fn draw_text(image: &mut Image, text: &str, x: i64, y: i64, scale: u32, colo
 
 #[cfg(test)]
 mod tests {
-    use super::super::image::WHITE;
     use super::*;
+    use crate::image::WHITE;
 
     #[test]
     fn every_glyph_is_well_formed_and_unique() {

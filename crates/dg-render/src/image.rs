@@ -3,7 +3,7 @@
 use std::io::Write;
 use std::path::Path;
 
-use super::RenderError;
+use crate::RenderError;
 
 /// An 8-bit sRGB colour.
 pub type Rgb = [u8; 3];
@@ -99,6 +99,20 @@ impl Image {
         }
     }
 
+    /// Copies `other` into this image with its top-left corner at `(x0, y0)`, clipped to this
+    /// image.
+    pub fn paste(&mut self, other: &Image, x0: u32, y0: u32) {
+        let w = other.width.min(self.width.saturating_sub(x0)) as usize;
+        if w == 0 {
+            return;
+        }
+        for y in 0..other.height.min(self.height.saturating_sub(y0)) {
+            let src = other.offset(0, y);
+            let dst = self.offset(x0, y0 + y);
+            self.data[dst..dst + 3 * w].copy_from_slice(&other.data[src..src + 3 * w]);
+        }
+    }
+
     /// Encodes the image as an 8-bit RGB PNG into `writer`.
     ///
     /// # Errors
@@ -160,5 +174,22 @@ mod tests {
         img.blend_pixel(5, 5, [1, 1, 1], 1.0); // outside: ignored
         img.set_pixel(-1, 0, [1, 1, 1]);
         assert_eq!(img.pixel(0, 0), [0, 0, 0]);
+    }
+
+    #[test]
+    fn pasting_copies_the_overlap_and_clips_the_rest() {
+        let mut img = Image::new(4, 3, WHITE);
+        let mut patch = Image::new(3, 3, [9, 9, 9]);
+        patch.set_pixel(0, 0, [1, 2, 3]);
+        img.paste(&patch, 2, 1);
+        assert_eq!(img.pixel(2, 1), [1, 2, 3]);
+        assert_eq!(img.pixel(3, 2), [9, 9, 9]);
+        assert_eq!(img.pixel(1, 1), WHITE);
+        assert_eq!(img.pixel(3, 0), WHITE);
+        img.paste(&patch, 10, 10); // entirely outside: nothing happens
+        img.paste(&patch, 10, 0);
+        img.paste(&patch, 0, 10);
+        img.paste(&patch, 0, 0);
+        assert_eq!(img.pixel(0, 0), [1, 2, 3]);
     }
 }

@@ -11,6 +11,9 @@ pub struct Frame {
     pub face: Vec<u32>,
     /// Interpolated scalar at the pixel centre, NaN where there is none or it is not finite.
     pub value: Vec<f64>,
+    /// Weights `(μ1, μ2)` of the nearest triangle's corners 1 and 2 at the surface point seen
+    /// through the pixel centre (`μ0 = 1 − μ1 − μ2`); single precision is ample for shading.
+    pub bary: Vec<[f32; 2]>,
 }
 
 /// No triangle covers the pixel.
@@ -29,20 +32,12 @@ impl Frame {
             depth: vec![f64::INFINITY; n],
             face: vec![NO_FACE; n],
             value: vec![f64::NAN; n],
+            bary: vec![[0.0; 2]; n],
         }
     }
 
-    /// Width in pixels.
-    pub fn width(&self) -> usize {
-        self.width
-    }
-
-    /// Height in pixels.
-    pub fn height(&self) -> usize {
-        self.height
-    }
-
     /// Buffer index of pixel `(x, y)`, if inside.
+    #[cfg(test)]
     pub fn index(&self, x: i64, y: i64) -> Option<usize> {
         (x >= 0 && y >= 0 && (x as usize) < self.width && (y as usize) < self.height)
             .then(|| y as usize * self.width + x as usize)
@@ -56,7 +51,8 @@ impl Frame {
     /// `1/z = Σ λ_i / z_i` and the weights of the surface point are `μ_i = (λ_i / z_i)·z`;
     /// for orthographic projection `z = Σ λ_i z_i` and `μ = λ`.
     ///
-    /// Returns `false` (and draws nothing) if the projected triangle has no area.
+    /// Returns `false` (and draws nothing) if the projected triangle has no area. The weights
+    /// `μ` of the stored pixels go to [`Frame::bary`].
     pub fn rasterise_triangle(
         &mut self,
         face: u32,
@@ -122,6 +118,7 @@ impl Frame {
                 if depth < self.depth[i] {
                     self.depth[i] = depth;
                     self.face[i] = face;
+                    self.bary[i] = [mu[1] as f32, mu[2] as f32];
                     self.value[i] = match finite_values {
                         Some(v) => mu[0] * v[0] + mu[1] * v[1] + mu[2] * v[2],
                         None => f64::NAN,
@@ -281,6 +278,10 @@ mod tests {
                 let z = f.depth[i];
                 let wx = ((x as f64 + 0.5) - 20.0) / scale * z;
                 assert!((f.value[i] - wx).abs() < 1e-9, "pixel {x},{y}");
+                // The stored weights locate the same point, to single precision.
+                let [m1, m2] = f.bary[i].map(f64::from);
+                let bx = (1.0 - m1 - m2) * world[0][0] + m1 * world[1][0] + m2 * world[2][0];
+                assert!((bx - wx).abs() < 16.0 * f64::from(f32::EPSILON) * 3.0);
                 // The plane of the triangle is z = 2 + 1.5 (x + 1).
                 assert!((z - (2.0 + 1.5 * (wx + 1.0))).abs() < 1e-9);
                 checked += 1;

@@ -1,10 +1,9 @@
-//! What `dg render` and `dg demo` draw: a tessellation of the surface with per-vertex values
-//! and glyphs, built from the evaluators of mesh-blend, and side-by-side panels.
+//! What `dg render` and `dg demo` draw: a tessellation of the surface with per-vertex values,
+//! normals and glyphs, built from the evaluators of mesh-blend for the renderer of dg-render.
 
 use anyhow::{Context, Result, bail};
 use dg_core::{FieldOperators, Vector3};
-use dg_render::font::{cap_height, draw_text, text_width};
-use dg_render::{Glyph, GlyphShape, Image, Scene, Values, WHITE};
+use dg_render::{Glyph, Normals, Scene, Values, scale_arrows};
 use mesh_blend::{
     Execution, PointEvaluation, PoissonOptions, PoissonTarget, poisson_disk_samples,
     reconstruct_mesh,
@@ -77,6 +76,9 @@ pub struct Drawing {
     pub triangles: Vec<[u32; 3]>,
     /// One value per vertex (NaN where the evaluation failed).
     pub values: Option<Vec<f64>>,
+    /// One normal per vertex for smooth shading (NaN where the evaluation failed); `None`
+    /// shades every triangle flat.
+    pub normals: Option<Vec<[f64; 3]>>,
     /// Glyphs.
     pub glyphs: Vec<Glyph>,
     /// Values that could not be evaluated.
@@ -86,14 +88,14 @@ pub struct Drawing {
 impl Drawing {
     /// The renderer's view of this drawing (borrowed, nothing copied).
     pub fn scene(&self) -> Scene<'_> {
-        Scene {
-            positions: &self.positions,
-            triangles: &self.triangles,
-            values: match &self.values {
-                Some(v) => Values::PerVertex(v),
-                None => Values::None,
-            },
-            glyphs: &self.glyphs,
+        let scene = Scene::new(&self.positions, &self.triangles).with_glyphs(&self.glyphs);
+        let scene = match &self.values {
+            Some(v) => scene.with_values(Values::PerVertex(v)),
+            None => scene,
+        };
+        match &self.normals {
+            Some(n) => scene.with_normals(Normals::PerVertex(n)),
+            None => scene,
         }
     }
 }
@@ -110,7 +112,9 @@ fn arr(v: &Vector3<f64>) -> [f64; 3] {
 
 /// Builds the drawing: the RS tessellation of every face with `spec.subdivisions` placed by
 /// the evaluator of `spec.method` (blended surface, or the flat faces for the baseline), the
-/// scalar at its vertices, and glyphs at Poisson disk samples of the mesh.
+/// scalar at its vertices, and glyphs at Poisson disk samples of the mesh. The blended
+/// surface is shaded with its own normals, so it looks as smooth as it is; the baseline keeps
+/// the flat faces of the input mesh.
 ///
 /// # Errors
 /// A field operator or gradient glyphs without a field; evaluation failures of the
@@ -132,6 +136,7 @@ pub fn draw(fitted: &Fitted, spec: &DrawSpec, globals: Globals) -> Result<Drawin
             triangles: fitted.mesh.faces().to_vec(),
             failed: values.iter().filter(|v| !v.is_finite()).count(),
             values: Some(values.to_vec()),
+            normals: None,
             glyphs: Vec::new(),
         });
     }
@@ -147,16 +152,33 @@ pub fn draw(fitted: &Fitted, spec: &DrawSpec, globals: Globals) -> Result<Drawin
         triangles: rec.mesh.faces().to_vec(),
         ..Drawing::default()
     };
-    if let Some(scalar) = spec.scalar {
+    let smooth = spec.method == Method::Smooth;
+    if spec.scalar.is_some() || smooth {
+        let wanted: &[&[dg_core::QuadraticField<f64>]] = match spec.scalar {
+            Some(_) => &fields,
+            None => &[],
+        };
         let evaluations = Progress::spin(globals, "evaluating", || {
-            eval.evaluate_batch(&rec.samples, &fields, Execution::Parallel)
+            eval.evaluate_batch(&rec.samples, wanted, Execution::Parallel)
         })?;
-        let values: Vec<f64> = evaluations
-            .iter()
-            .map(|e| e.as_ref().map_or(f64::NAN, |e| scalar.of(e)))
-            .collect();
-        drawing.failed = values.iter().filter(|v| !v.is_finite()).count();
-        drawing.values = Some(values);
+        if let Some(scalar) = spec.scalar {
+            let values: Vec<f64> = evaluations
+                .iter()
+                .map(|e| e.as_ref().map_or(f64::NAN, |e| scalar.of(e)))
+                .collect();
+            drawing.failed = values.iter().filter(|v| !v.is_finite()).count();
+            drawing.values = Some(values);
+        }
+        if smooth {
+            let normals = evaluations
+                .iter()
+                .map(|e| {
+                    e.as_ref()
+                        .map_or([f64::NAN; 3], |e| arr(&e.geometry.normal))
+                })
+                .collect();
+            drawing.normals = Some(normals);
+        }
     }
     if let Some(kind) = spec.glyphs {
         let options = PoissonOptions {
@@ -178,50 +200,20 @@ pub fn draw(fitted: &Fitted, spec: &DrawSpec, globals: Globals) -> Result<Drawin
                 .iter()
                 .map(|e| {
                     let [a, b] = e.geometry.metric.axes;
-                    Glyph {
-                        anchor: arr(&e.geometry.position),
-                        shape: GlyphShape::Cross([arr(&(a * length)), arr(&(b * length))]),
-                    }
+                    let axes = [arr(&(a * length)), arr(&(b * length))];
+                    Glyph::cross(arr(&e.geometry.position), axes)
                 })
                 .collect(),
             GlyphKind::Gradient => {
-                let max = ok
+                let mut arrows: Vec<Glyph> = ok
                     .iter()
-                    .map(|e| e.fields[0].gradient.norm())
-                    .filter(|x| x.is_finite())
-                    .fold(0.0, f64::max);
+                    .map(|e| Glyph::arrow(arr(&e.geometry.position), arr(&e.fields[0].gradient)))
+                    .collect();
                 // The longest arrow is 1.35 sample radii.
-                let scale = if max > 0.0 { 3.0 * length / max } else { 0.0 };
-                ok.iter()
-                    .map(|e| Glyph {
-                        anchor: arr(&e.geometry.position),
-                        shape: GlyphShape::Arrow(arr(&(e.fields[0].gradient * scale))),
-                    })
-                    .collect()
+                scale_arrows(&mut arrows, 3.0 * length);
+                arrows
             }
         };
     }
     Ok(drawing)
-}
-
-/// Places pictures side by side, each with a title above it.
-pub fn side_by_side(panels: &[(String, Image)]) -> Image {
-    let scale = 2;
-    let title = cap_height(scale) + 12;
-    let width: u32 = panels.iter().map(|(_, i)| i.width()).sum();
-    let height = panels.iter().map(|(_, i)| i.height()).max().unwrap_or(1) + title;
-    let mut out = Image::new(width.max(1), height, WHITE);
-    let mut x0 = 0;
-    for (name, image) in panels {
-        let tx =
-            i64::from(x0) + (i64::from(image.width()) - i64::from(text_width(name, scale))) / 2;
-        draw_text(&mut out, name, tx.max(0), 6, scale, [20, 20, 20]);
-        for y in 0..image.height() {
-            for x in 0..image.width() {
-                out.set_pixel(i64::from(x0 + x), i64::from(y + title), image.pixel(x, y));
-            }
-        }
-        x0 += image.width();
-    }
-    out
 }

@@ -203,22 +203,14 @@ fn render_options(
     range: Option<(f64, f64)>,
     isolines: usize,
 ) -> RenderOptions {
-    RenderOptions {
-        width: sizes.width,
-        height: sizes.height,
-        view: View {
-            azimuth_deg: 35.0,
-            elevation_deg: 25.0,
-            up: UpAxis::Z,
-        },
-        projection: Projection::default(),
-        colour_map: ColourMapChoice::Auto,
-        range,
-        isolines,
-        shading: true,
-        colour_bar: true,
-        title: title.to_string(),
-    }
+    RenderOptions::default()
+        .with_size(sizes.width, sizes.height)
+        .with_view(View::new(35.0, 25.0, UpAxis::Z))
+        .with_projection(Projection::default())
+        .with_colour_map(ColourMapChoice::Auto)
+        .with_range(range)
+        .with_isolines(isolines)
+        .with_title(title)
 }
 
 /// A common colour range for the panels: the 1st to 99th percentile of their finite values.
@@ -287,7 +279,7 @@ fn write_figure(dir: &Path, sizes: &Sizes, fig: &Figure) -> Result<()> {
         ),
         ("fine reference".to_string(), panel(&fig.fine, &options)?),
     ];
-    let image = picture::side_by_side(&panels);
+    let image = dg_render::side_by_side(&panels);
     let png = dir.join(format!("{}.png", fig.name));
     image.write_png(&png)?;
     write_ply(&dir.join(format!("{}.ply", fig.name)), &fig.ours, fig.name)?;

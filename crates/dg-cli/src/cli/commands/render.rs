@@ -21,30 +21,23 @@ use crate::cli::progress::Progress;
 
 /// The renderer's options from the command line.
 pub fn options(args: &RenderArgs, title: String) -> RenderOptions {
-    RenderOptions {
-        width: args.size.0,
-        height: args.size.1,
-        view: View {
-            azimuth_deg: args.view.0,
-            elevation_deg: args.view.1,
-            up: match args.up {
-                Up::X => UpAxis::X,
-                Up::Y => UpAxis::Y,
-                Up::Z => UpAxis::Z,
-            },
-        },
-        projection: Projection::default(),
-        colour_map: match args.colour_map {
+    let up = match args.up {
+        Up::X => UpAxis::X,
+        Up::Y => UpAxis::Y,
+        Up::Z => UpAxis::Z,
+    };
+    RenderOptions::default()
+        .with_size(args.size.0, args.size.1)
+        .with_view(View::new(args.view.0, args.view.1, up))
+        .with_projection(Projection::default())
+        .with_colour_map(match args.colour_map {
             ColourMapArg::Auto => ColourMapChoice::Auto,
             ColourMapArg::Sequential => ColourMapChoice::Sequential,
             ColourMapArg::Diverging => ColourMapChoice::Diverging,
-        },
-        range: args.range,
-        isolines: usize::from(args.isolines),
-        shading: true,
-        colour_bar: true,
-        title,
-    }
+        })
+        .with_range(args.range)
+        .with_isolines(usize::from(args.isolines))
+        .with_title(title)
 }
 
 /// Draws a drawing with `options` and writes the PNG.

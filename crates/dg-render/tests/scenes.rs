@@ -1,53 +1,15 @@
-//! Tests of the whole renderer on scenes with known pictures.
+//! The whole renderer on scenes with known pictures.
 
-use super::colorbar::ColourBarLayout;
-use super::*;
+use dg_render::colorbar::{ColourBarLayout, panel_width};
+use dg_render::*;
 
-/// An `n × n` grid of the unit square in the plane `z = height(x, y)`, CCW from +z.
-fn grid(n: usize, height: impl Fn(f64, f64) -> f64) -> (Vec<[f64; 3]>, Vec<[u32; 3]>) {
-    let mut positions = Vec::new();
-    for j in 0..=n {
-        for i in 0..=n {
-            let (x, y) = (i as f64 / n as f64, j as f64 / n as f64);
-            positions.push([x, y, height(x, y)]);
-        }
-    }
-    let id = |i: usize, j: usize| (j * (n + 1) + i) as u32;
-    let mut triangles = Vec::new();
-    for j in 0..n {
-        for i in 0..n {
-            triangles.push([id(i, j), id(i + 1, j), id(i + 1, j + 1)]);
-            triangles.push([id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
-        }
-    }
-    (positions, triangles)
-}
-
-fn top_view() -> View {
-    View {
-        azimuth_deg: 0.0,
-        elevation_deg: 90.0,
-        up: UpAxis::Z,
-    }
-}
+use crate::common::{add_scaled, close, dot, grid, pixel_of, top_view};
 
 fn flat_options() -> RenderOptions {
-    RenderOptions {
-        width: 320,
-        height: 240,
-        view: top_view(),
-        shading: false,
-        ..RenderOptions::default()
-    }
-}
-
-fn pixel_of(r: &Rendering, p: [f64; 3]) -> (u32, u32) {
-    let [x, y, _] = r.camera.project(p).unwrap();
-    (x.floor() as u32, y.floor() as u32)
-}
-
-fn close(a: Rgb, b: Rgb, tol: u8) -> bool {
-    (0..3).all(|c| a[c].abs_diff(b[c]) <= tol)
+    RenderOptions::default()
+        .with_size(320, 240)
+        .with_view(top_view())
+        .with_shading(false)
 }
 
 /// Intersection of the ray through the centre of pixel `(x, y)` with the plane `n·p = c`.
@@ -61,12 +23,7 @@ fn hit(r: &Rendering, x: u32, y: u32, n: [f64; 3], c: f64) -> [f64; 3] {
 fn flat_square_seen_from_above_shows_the_colour_of_f_equals_x() {
     let (pos, tri) = grid(4, |_, _| 0.0);
     let values: Vec<f64> = pos.iter().map(|p| p[0]).collect();
-    let scene = Scene {
-        positions: &pos,
-        triangles: &tri,
-        values: Values::PerVertex(&values),
-        glyphs: &[],
-    };
+    let scene = Scene::new(&pos, &tri).with_values(Values::PerVertex(&values));
     let r = render(&scene, &flat_options()).unwrap();
     assert_eq!(r.report.colour_map, Some(ColourMap::Sequential));
     assert_eq!(r.report.value_range, Some((0.0, 1.0)));
@@ -100,12 +57,7 @@ fn flat_square_seen_from_above_shows_the_colour_of_f_equals_x() {
 fn background_is_white_outside_the_mesh() {
     let (pos, tri) = grid(2, |_, _| 0.0);
     let values: Vec<f64> = pos.iter().map(|p| p[0]).collect();
-    let scene = Scene {
-        positions: &pos,
-        triangles: &tri,
-        values: Values::PerVertex(&values),
-        glyphs: &[],
-    };
+    let scene = Scene::new(&pos, &tri).with_values(Values::PerVertex(&values));
     let r = render(&scene, &flat_options()).unwrap();
     let (w, h) = (r.image.width(), r.image.height());
     for (x, y) in [(0, 0), (0, h - 1), (w - 1, 0), (w - 1, h - 1)] {
@@ -114,8 +66,12 @@ fn background_is_white_outside_the_mesh() {
     // Left of the square (the square is centred and fills the height less the margin).
     let (px, py) = pixel_of(&r, [-0.05, 0.5, 0.0]);
     assert_eq!(r.image.pixel(px, py), WHITE);
+    assert_eq!(r.triangle_at(px, py), None);
     let (px, py) = pixel_of(&r, [0.5, 0.5, 0.0]);
     assert_ne!(r.image.pixel(px, py), WHITE);
+    assert!(r.triangle_at(px, py).is_some_and(|t| t < tri.len()));
+    assert_eq!(r.triangle_at(w, 0), None);
+    assert_eq!(r.triangle_at(0, h), None);
 }
 
 #[test]
@@ -130,21 +86,10 @@ fn perspective_interpolation_is_correct_on_a_tilted_plane() {
     ];
     let tri = vec![[0, 1, 2], [0, 2, 3]];
     let values: Vec<f64> = pos.iter().map(|p| p[0]).collect();
-    let scene = Scene {
-        positions: &pos,
-        triangles: &tri,
-        values: Values::PerVertex(&values),
-        glyphs: &[],
-    };
-    let options = RenderOptions {
-        view: View {
-            azimuth_deg: 70.0,
-            elevation_deg: 35.0,
-            up: UpAxis::Z,
-        },
-        projection: Projection::Perspective { fov_deg: 80.0 },
-        ..flat_options()
-    };
+    let scene = Scene::new(&pos, &tri).with_values(Values::PerVertex(&values));
+    let options = flat_options()
+        .with_view(View::new(70.0, 35.0, UpAxis::Z))
+        .with_projection(Projection::Perspective { fov_deg: 80.0 });
     let r = render(&scene, &options).unwrap();
     let normal = [-0.9, 0.0, 1.0];
     let mut checked = 0;
@@ -175,12 +120,7 @@ fn nearer_surface_hides_farther_one_whatever_the_order() {
         if reversed {
             tris.reverse();
         }
-        let scene = Scene {
-            positions: &pos,
-            triangles: &tris,
-            values: Values::PerVertex(&values),
-            glyphs: &[],
-        };
+        let scene = Scene::new(&pos, &tris).with_values(Values::PerVertex(&values));
         let r = render(&scene, &flat_options()).unwrap();
         let (px, py) = pixel_of(&r, [0.5, 0.4, 1.0]);
         assert!(close(
@@ -204,16 +144,8 @@ fn shading_brightens_the_slope_facing_the_light() {
         [1.0, 1.0, 0.0],
     ];
     let tri = vec![[0, 1, 4], [0, 4, 3], [1, 2, 5], [1, 5, 4]];
-    let scene = Scene {
-        positions: &pos,
-        triangles: &tri,
-        values: Values::None,
-        glyphs: &[],
-    };
-    let options = RenderOptions {
-        shading: true,
-        ..flat_options()
-    };
+    let scene = Scene::new(&pos, &tri);
+    let options = flat_options().with_shading(true);
     let r = render(&scene, &options).unwrap();
     let (lx, ly) = pixel_of(&r, [0.25, 0.5, 0.2]);
     let (rx, ry) = pixel_of(&r, [0.75, 0.5, 0.2]);
@@ -231,22 +163,12 @@ fn shading_brightens_the_slope_facing_the_light() {
 fn colour_bar_shows_the_map_from_bottom_to_top_with_labels() {
     let (pos, tri) = grid(2, |_, _| 0.0);
     let values: Vec<f64> = pos.iter().map(|p| 3.0 * p[0] - 1.0).collect();
-    let scene = Scene {
-        positions: &pos,
-        triangles: &tri,
-        values: Values::PerVertex(&values),
-        glyphs: &[],
-    };
-    let options = RenderOptions {
-        width: 1024,
-        height: 768,
-        title: "f".into(),
-        ..flat_options()
-    };
+    let scene = Scene::new(&pos, &tri).with_values(Values::PerVertex(&values));
+    let options = flat_options().with_size(1024, 768).with_title("f");
     let r = render(&scene, &options).unwrap();
     assert_eq!(r.report.colour_map, Some(ColourMap::Diverging));
     assert_eq!(r.report.value_range, Some((-2.0, 2.0)));
-    let panel = super::colorbar::panel_width(1024);
+    let panel = panel_width(1024);
     let l = ColourBarLayout::for_image(1024, 768, panel);
     let x = (l.x0 + l.width / 2) as u32;
     let top = r.image.pixel(x, l.y0 as u32);
@@ -275,10 +197,7 @@ fn colour_bar_shows_the_map_from_bottom_to_top_with_labels() {
     }
     assert!(title_ink > 5);
     // Without values there is no bar: the panel stays white.
-    let bare = Scene {
-        values: Values::None,
-        ..scene
-    };
+    let bare = scene.with_values(Values::None);
     let r = render(&bare, &options).unwrap();
     assert_eq!(r.image.pixel(x, l.y0 as u32 + 10), WHITE);
 }
@@ -287,16 +206,8 @@ fn colour_bar_shows_the_map_from_bottom_to_top_with_labels() {
 fn isolines_lie_on_the_level_sets() {
     let (pos, tri) = grid(5, |_, _| 0.0);
     let values: Vec<f64> = pos.iter().map(|p| p[0]).collect();
-    let scene = Scene {
-        positions: &pos,
-        triangles: &tri,
-        values: Values::PerVertex(&values),
-        glyphs: &[],
-    };
-    let options = RenderOptions {
-        isolines: 3,
-        ..flat_options()
-    };
+    let scene = Scene::new(&pos, &tri).with_values(Values::PerVertex(&values));
+    let options = flat_options().with_isolines(3);
     let r = render(&scene, &options).unwrap();
     assert_eq!(r.report.isoline_levels, vec![0.25, 0.5, 0.75]);
     let dark = |p: Rgb| p.iter().all(|&c| c < 80);
@@ -321,16 +232,8 @@ fn isolines_through_vertices_have_no_gaps() {
     // Grid 4: the levels 0.25, 0.5, 0.75 of f = x run exactly along grid lines.
     let (pos, tri) = grid(4, |_, _| 0.0);
     let values: Vec<f64> = pos.iter().map(|p| p[0]).collect();
-    let scene = Scene {
-        positions: &pos,
-        triangles: &tri,
-        values: Values::PerVertex(&values),
-        glyphs: &[],
-    };
-    let options = RenderOptions {
-        isolines: 3,
-        ..flat_options()
-    };
+    let scene = Scene::new(&pos, &tri).with_values(Values::PerVertex(&values));
+    let options = flat_options().with_isolines(3);
     let r = render(&scene, &options).unwrap();
     let dark = |p: Rgb| p.iter().all(|&c| c < 80);
     for level in [0.25, 0.5, 0.75] {
@@ -356,12 +259,7 @@ fn arrows_and_crosses_are_drawn_where_they_are() {
             shape: GlyphShape::Cross([[0.1, 0.0, 0.0], [0.0, 0.0, 0.0]]),
         },
     ];
-    let scene = Scene {
-        positions: &pos,
-        triangles: &tri,
-        values: Values::None,
-        glyphs: &glyphs,
-    };
+    let scene = Scene::new(&pos, &tri).with_glyphs(&glyphs);
     let r = render(&scene, &flat_options()).unwrap();
     let black = |p: Rgb| p.iter().all(|&c| c < 40);
     for p in [
@@ -388,12 +286,7 @@ fn per_corner_values_colour_each_triangle_on_its_own() {
     let (pos, tri) = grid(1, |_, _| 0.0);
     // Triangle 0 (lower right) constant 0, triangle 1 (upper left) constant 1.
     let corners = [[0.0; 3], [1.0; 3]];
-    let scene = Scene {
-        positions: &pos,
-        triangles: &tri,
-        values: Values::PerCorner(&corners),
-        glyphs: &[],
-    };
+    let scene = Scene::new(&pos, &tri).with_values(Values::PerCorner(&corners));
     let r = render(&scene, &flat_options()).unwrap();
     let (ax, ay) = pixel_of(&r, [0.8, 0.2, 0.0]);
     let (bx, by) = pixel_of(&r, [0.2, 0.8, 0.0]);
@@ -413,12 +306,7 @@ fn per_corner_values_colour_each_triangle_on_its_own() {
 fn non_finite_values_are_grey_and_counted() {
     let (pos, tri) = grid(1, |_, _| 0.0);
     let values = [0.0, 1.0, f64::NAN, 0.5];
-    let scene = Scene {
-        positions: &pos,
-        triangles: &tri,
-        values: Values::PerVertex(&values),
-        glyphs: &[],
-    };
+    let scene = Scene::new(&pos, &tri).with_values(Values::PerVertex(&values));
     let r = render(&scene, &flat_options()).unwrap();
     assert_eq!(r.report.non_finite_values, 1);
     // Vertex 2 = (0, 1) belongs to triangle 1 (upper left) only.
@@ -432,18 +320,10 @@ fn non_finite_values_are_grey_and_counted() {
 fn the_png_file_decodes_to_the_rendered_pixels() {
     let (pos, tri) = grid(3, |x, y| 0.2 * x * y);
     let values: Vec<f64> = pos.iter().map(|p| p[0] * p[1]).collect();
-    let scene = Scene {
-        positions: &pos,
-        triangles: &tri,
-        values: Values::PerVertex(&values),
-        glyphs: &[],
-    };
-    let options = RenderOptions {
-        width: 200,
-        height: 150,
-        isolines: 4,
-        ..RenderOptions::default()
-    };
+    let scene = Scene::new(&pos, &tri).with_values(Values::PerVertex(&values));
+    let options = RenderOptions::default()
+        .with_size(200, 150)
+        .with_isolines(4);
     let r = render(&scene, &options).unwrap();
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("out.png");
@@ -465,22 +345,11 @@ fn the_png_file_decodes_to_the_rendered_pixels() {
 #[test]
 fn invalid_scenes_are_reported() {
     let (pos, tri) = grid(1, |_, _| 0.0);
-    let base = Scene {
-        positions: &pos,
-        triangles: &tri,
-        values: Values::None,
-        glyphs: &[],
-    };
+    let base = Scene::new(&pos, &tri);
     let o = flat_options();
     let bad_tri = [[0, 1, 9]];
     assert!(matches!(
-        render(
-            &Scene {
-                triangles: &bad_tri,
-                ..base
-            },
-            &o
-        ),
+        render(&base.with_triangles(&bad_tri), &o),
         Err(RenderError::VertexOutOfRange {
             triangle: 0,
             vertex: 9,
@@ -488,89 +357,93 @@ fn invalid_scenes_are_reported() {
         })
     ));
     assert!(matches!(
-        render(
-            &Scene {
-                triangles: &[],
-                ..base
-            },
-            &o
-        ),
+        render(&base.with_triangles(&[]), &o),
         Err(RenderError::EmptyMesh)
     ));
     let short = [1.0, 2.0];
     assert!(matches!(
-        render(
-            &Scene {
-                values: Values::PerVertex(&short),
-                ..base
-            },
-            &o
-        ),
-        Err(RenderError::ValueCountMismatch {
-            found: 2,
+        render(&base.with_values(Values::PerVertex(&short)), &o),
+        Err(RenderError::LengthMismatch {
+            what: "per-vertex values",
             expected: 4,
-            ..
+            found: 2,
+        })
+    ));
+    let corners = [[0.0; 3]];
+    assert!(matches!(
+        render(&base.with_values(Values::PerCorner(&corners)), &o),
+        Err(RenderError::LengthMismatch {
+            what: "per-corner values",
+            expected: 2,
+            found: 1,
+        })
+    ));
+    let normals = [[0.0, 0.0, 1.0]; 3];
+    assert!(matches!(
+        render(&base.with_normals(Normals::PerVertex(&normals)), &o),
+        Err(RenderError::LengthMismatch {
+            what: "per-vertex normals",
+            expected: 4,
+            found: 3,
+        })
+    ));
+    let corner_normals = [[[0.0, 0.0, 1.0]; 3]; 3];
+    assert!(matches!(
+        render(&base.with_normals(Normals::PerCorner(&corner_normals)), &o),
+        Err(RenderError::LengthMismatch {
+            what: "per-corner normals",
+            expected: 2,
+            found: 3,
         })
     ));
     let mut nan_pos = pos.clone();
     nan_pos[2][1] = f64::INFINITY;
     assert!(matches!(
-        render(
-            &Scene {
-                positions: &nan_pos,
-                ..base
-            },
-            &o
-        ),
+        render(&base.with_positions(&nan_pos), &o),
         Err(RenderError::NonFinitePosition { vertex: 2 })
     ));
-    let glyphs = [Glyph {
-        anchor: [f64::NAN, 0.0, 0.0],
-        shape: GlyphShape::Arrow([1.0, 0.0, 0.0]),
-    }];
+    let glyphs = [
+        Glyph::arrow([0.0; 3], [1.0, 0.0, 0.0]),
+        Glyph::cross([0.0; 3], [[1.0, 0.0, 0.0], [0.0, f64::NAN, 0.0]]),
+    ];
     assert!(matches!(
-        render(
-            &Scene {
-                glyphs: &glyphs,
-                ..base
-            },
-            &o
-        ),
-        Err(RenderError::NonFiniteGlyph { glyph: 0 })
+        render(&base.with_glyphs(&glyphs), &o),
+        Err(RenderError::NonFiniteGlyph { glyph: 1 })
     ));
     for (w, h) in [(0, 10), (10, 0), (MAX_IMAGE_SIDE + 1, 10), (8000, 8000)] {
-        let opts = RenderOptions {
-            width: w,
-            height: h,
-            ..flat_options()
-        };
         assert!(matches!(
-            render(&base, &opts),
+            render(&base, &o.clone().with_size(w, h)),
             Err(RenderError::BadImageSize { .. })
         ));
     }
-    let opts = RenderOptions {
-        isolines: MAX_ISOLINES + 1,
-        ..flat_options()
-    };
     assert!(matches!(
-        render(&base, &opts),
+        render(&base, &o.clone().with_isolines(MAX_ISOLINES + 1)),
         Err(RenderError::TooManyIsolines { .. })
     ));
     let values = [0.0; 4];
-    let opts = RenderOptions {
-        range: Some((1.0, 1.0)),
-        ..flat_options()
-    };
+    for range in [
+        (1.0, 1.0),
+        (2.0, 1.0),
+        (f64::NAN, 1.0),
+        (0.0, f64::INFINITY),
+    ] {
+        assert!(matches!(
+            render(
+                &base.with_values(Values::PerVertex(&values)),
+                &o.clone().with_range(Some(range))
+            ),
+            Err(RenderError::BadRange { .. })
+        ));
+    }
+    let view = View::new(f64::NAN, 0.0, UpAxis::Z);
     assert!(matches!(
-        render(
-            &Scene {
-                values: Values::PerVertex(&values),
-                ..base
-            },
-            &opts
-        ),
-        Err(RenderError::BadRange { .. })
+        render(&base, &o.clone().with_view(view)),
+        Err(RenderError::BadView { .. })
+    ));
+    let projection = Projection::Perspective { fov_deg: f64::NAN };
+    assert!(matches!(
+        render(&base, &o.clone().with_projection(projection)),
+        Err(RenderError::BadFieldOfView { .. })
     ));
 }
 
@@ -578,19 +451,9 @@ fn invalid_scenes_are_reported() {
 fn constant_fields_and_tiny_images_still_render() {
     let (pos, tri) = grid(1, |_, _| 0.0);
     let values = [2.0; 4];
-    let scene = Scene {
-        positions: &pos,
-        triangles: &tri,
-        values: Values::PerVertex(&values),
-        glyphs: &[],
-    };
+    let scene = Scene::new(&pos, &tri).with_values(Values::PerVertex(&values));
     for (w, h) in [(1, 1), (3, 2), (50, 400)] {
-        let o = RenderOptions {
-            width: w,
-            height: h,
-            isolines: 5,
-            ..flat_options()
-        };
+        let o = flat_options().with_size(w, h).with_isolines(5);
         let r = render(&scene, &o).unwrap();
         assert_eq!(r.report.value_range, Some((1.0, 3.0)));
         assert_eq!((r.image.width(), r.image.height()), (w, h));
@@ -601,12 +464,7 @@ fn constant_fields_and_tiny_images_still_render() {
 fn automatic_colour_map_ignores_round_off_of_the_other_sign() {
     let (pos, tri) = grid(1, |_, _| 0.0);
     let pick = |values: &[f64]| {
-        let scene = Scene {
-            positions: &pos,
-            triangles: &tri,
-            values: Values::PerVertex(values),
-            glyphs: &[],
-        };
+        let scene = Scene::new(&pos, &tri).with_values(Values::PerVertex(values));
         render(&scene, &flat_options()).unwrap().report.colour_map
     };
     let tiny = -f64::EPSILON * 1e-3;

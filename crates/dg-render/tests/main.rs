@@ -1,0 +1,7 @@
+//! Integration tests of dg-render.
+
+mod colour_maps;
+mod common;
+mod scenes;
+mod shading;
+mod stability;
