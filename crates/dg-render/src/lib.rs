@@ -129,3 +129,8 @@ pub const MAX_ISOLINES: usize = 1000;
 pub const SURFACE_GREY: Rgb = [190, 190, 190];
 /// Colour of the surface where the value is not finite.
 pub const MISSING_GREY: Rgb = [128, 128, 128];
+
+/// The example of the crate's README, compiled and run as a doctest.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctest;
