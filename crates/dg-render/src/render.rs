@@ -202,17 +202,17 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Rendering, Rende
 
     // Line widths scale with the picture.
     let unit = (f64::from(h.min(w)) / 768.0).max(1.0);
-    let tolerance = 0.004 * camera.scene_radius();
+    // Lines on the surface pass the depth test within a small fraction of the scene's size.
+    let depth_test = |over_background| DepthTest {
+        tolerance: 0.004 * camera.scene_radius(),
+        over_background,
+        perspective,
+    };
 
     let mut isoline_levels = Vec::new();
     if let (Some(m), true) = (mapping, options.isolines > 0) {
         isoline_levels = isolines::levels(&m, options.isolines);
         let mut layer = LineLayer::new(w as usize, h as usize);
-        let test = DepthTest {
-            tolerance,
-            over_background: false,
-            perspective,
-        };
         isolines::trace(
             scene,
             &camera,
@@ -220,7 +220,7 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Rendering, Rende
             &isoline_levels,
             (m.lo, m.hi),
             0.8 * unit,
-            test,
+            depth_test(false),
             &mut layer,
         );
         composite(&mut image, &layer, ISOLINE_INK, 0.85);
@@ -228,18 +228,13 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Rendering, Rende
 
     if !scene.glyphs.is_empty() {
         let mut layer = LineLayer::new(w as usize, h as usize);
-        let test = DepthTest {
-            tolerance,
-            over_background: true,
-            perspective,
-        };
         glyphs::draw(
             scene.glyphs,
             &camera,
             &frame,
             0.9 * unit,
             12.0 * unit,
-            test,
+            depth_test(true),
             &mut layer,
         );
         composite(&mut image, &layer, GLYPH_INK, 1.0);
