@@ -135,29 +135,36 @@ pub fn has_glyph(c: char) -> bool {
 
 /// Width in image pixels of `text` drawn at integer `scale`.
 pub fn text_width(text: &str, scale: u32) -> u32 {
-    let n = text.chars().count() as u32;
-    if n == 0 { 0 } else { (n * ADVANCE - 1) * scale }
+    let n = u32::try_from(text.chars().count()).unwrap_or(u32::MAX);
+    n.saturating_mul(ADVANCE)
+        .saturating_sub(1)
+        .saturating_mul(scale)
 }
 
 /// Height in image pixels of one line of text above the baseline (7 font rows) at `scale`.
 pub fn cap_height(scale: u32) -> u32 {
-    7 * scale
+    scale.saturating_mul(7)
 }
 
 /// Draws `text` with its top-left corner at `(x, y)` (image pixels); each font pixel becomes a
 /// `scale × scale` block. Pixels outside the image are clipped.
 pub fn draw_text(image: &mut Image, text: &str, x: i64, y: i64, scale: u32, colour: Rgb) {
     let s = i64::from(scale.max(1));
-    for (i, ch) in text.chars().enumerate() {
-        let bm = bitmap(ch);
-        let gx = x + i as i64 * i64::from(ADVANCE) * s;
-        for (r, bits) in bm.iter().enumerate() {
+    let mut gx = x;
+    for ch in text.chars() {
+        // Characters right of the image draw nothing.
+        if gx >= i64::from(image.width()) {
+            break;
+        }
+        for (r, bits) in bitmap(ch).iter().enumerate() {
             for c in 0..GLYPH_WIDTH as usize {
                 if bits & (1 << (GLYPH_WIDTH as usize - 1 - c)) != 0 {
-                    image.fill_rect(gx + c as i64 * s, y + r as i64 * s, s, s, colour);
+                    let (px, py) = (gx + c as i64 * s, y.saturating_add(r as i64 * s));
+                    image.fill_rect(px, py, s, s, colour);
                 }
             }
         }
+        gx = gx.saturating_add(i64::from(ADVANCE) * s);
     }
 }
 
@@ -222,5 +229,8 @@ mod tests {
         draw_text(&mut small, "\u{263a}", -3, -3, 3, black);
         draw_text(&mut small, "\u{263a}", 2, 2, 1, black);
         assert_eq!(small.pixel(2, 2), black);
+        draw_text(&mut small, "long text", i64::MIN, i64::MAX, u32::MAX, black);
+        assert_eq!(text_width("ab", u32::MAX), u32::MAX);
+        assert_eq!(text_width("", 3), 0);
     }
 }

@@ -21,6 +21,11 @@ pub struct Image {
 
 impl Image {
     /// A `width × height` image filled with `colour`.
+    ///
+    /// # Panics
+    /// Like [`Vec::with_capacity`], if `3 · width · height` bytes overflow `usize` or cannot be
+    /// allocated. [`render`](crate::render) and [`side_by_side`](crate::side_by_side) check
+    /// their sizes against [`MAX_PIXELS`](crate::MAX_PIXELS) first.
     pub fn new(width: u32, height: u32, colour: Rgb) -> Self {
         let n = width as usize * height as usize;
         let mut data = Vec::with_capacity(3 * n);
@@ -92,8 +97,9 @@ impl Image {
 
     /// Fills the axis-aligned rectangle `[x0, x0+w) × [y0, y0+h)` (clipped to the image).
     pub fn fill_rect(&mut self, x0: i64, y0: i64, w: i64, h: i64, colour: Rgb) {
-        for y in y0..y0 + h {
-            for x in x0..x0 + w {
+        let xs = x0.max(0)..x0.saturating_add(w).min(i64::from(self.width));
+        for y in y0.max(0)..y0.saturating_add(h).min(i64::from(self.height)) {
+            for x in xs.clone() {
                 self.set_pixel(x, y, colour);
             }
         }
@@ -172,6 +178,11 @@ mod tests {
         img.blend_pixel(1, 1, [200, 100, 50], 0.5);
         assert_eq!(img.pixel(1, 1), [100, 50, 25]);
         img.blend_pixel(5, 5, [1, 1, 1], 1.0); // outside: ignored
+        // Clipped without overflow.
+        img.fill_rect(-5, 1, i64::MAX, i64::MAX, [7, 7, 7]);
+        img.fill_rect(i64::MAX - 1, 0, i64::MAX, 1, [9, 9, 9]);
+        assert_eq!(img.pixel(0, 1), [7, 7, 7]);
+        assert_eq!(img.pixel(1, 1), [7, 7, 7]);
         img.set_pixel(-1, 0, [1, 1, 1]);
         assert_eq!(img.pixel(0, 0), [0, 0, 0]);
     }

@@ -47,8 +47,8 @@ fn the_same_scene_gives_the_same_bytes() {
         a.image.encode_png(&mut pa).unwrap();
         b.image.encode_png(&mut pb).unwrap();
         assert_eq!(pa, pb);
-        let fa = side_by_side(&[("one", a.image.clone()), ("two", b.image.clone())]);
-        let fb = side_by_side(&[("one", a.image), ("two", b.image)]);
+        let fa = side_by_side(&[("one", a.image.clone()), ("two", b.image.clone())]).unwrap();
+        let fb = side_by_side(&[("one", a.image), ("two", b.image)]).unwrap();
         assert_eq!(fa, fb);
     }
 }

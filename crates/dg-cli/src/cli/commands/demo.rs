@@ -279,7 +279,7 @@ fn write_figure(dir: &Path, sizes: &Sizes, fig: &Figure) -> Result<()> {
         ),
         ("fine reference".to_string(), panel(&fig.fine, &options)?),
     ];
-    let image = dg_render::side_by_side(&panels);
+    let image = dg_render::side_by_side(&panels)?;
     let png = dir.join(format!("{}.png", fig.name));
     image.write_png(&png)?;
     write_ply(&dir.join(format!("{}.ply", fig.name)), &fig.ours, fig.name)?;
