@@ -110,10 +110,11 @@ pub use camera::{Camera, Projection, UpAxis, View, Viewport};
 pub use colormap::ColourMap;
 pub use error::RenderError;
 pub use figure::side_by_side;
+pub use glyphs::{Glyph, GlyphShape, scale_arrows};
 pub use image::{Image, Rgb, WHITE};
 pub use options::{ColourMapChoice, RenderOptions};
 pub use render::{RenderReport, Rendering, render};
-pub use scene::{Glyph, GlyphShape, Normals, Scene, Values, scale_arrows};
+pub use scene::{Normals, Scene, Values};
 
 /// Largest supported image side in pixels.
 pub const MAX_IMAGE_SIDE: u32 = 8192;

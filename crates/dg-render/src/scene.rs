@@ -1,6 +1,7 @@
 //! What to draw: positions, triangles, and optional values, normals and glyphs.
 
 use crate::RenderError;
+use crate::glyphs::Glyph;
 
 /// Scalar values to colour the surface with.
 #[derive(Clone, Copy, Debug, Default)]
@@ -31,84 +32,6 @@ pub enum Normals<'a> {
     /// Three normals per triangle, one per corner in the triangle's vertex order (for surfaces
     /// whose normal jumps across edges).
     PerCorner(&'a [[[f64; 3]; 3]]),
-}
-
-/// The shape of a glyph.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum GlyphShape {
-    /// A cross of up to two axes (zero vectors are not drawn): the segments `anchor ± axis`.
-    /// Used for metric tensors (axes = principal directions scaled by the principal lengths).
-    Cross([[f64; 3]; 2]),
-    /// An arrow from the anchor to `anchor + vector`, with a head at the tip (e.g. a gradient).
-    Arrow([f64; 3]),
-}
-
-/// A glyph anchored at a point of the surface (world coordinates).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Glyph {
-    /// Anchor point.
-    pub anchor: [f64; 3],
-    /// What to draw there.
-    pub shape: GlyphShape,
-}
-
-impl Glyph {
-    /// An arrow from `anchor` to `anchor + vector`.
-    pub fn arrow(anchor: [f64; 3], vector: [f64; 3]) -> Self {
-        Self {
-            anchor,
-            shape: GlyphShape::Arrow(vector),
-        }
-    }
-
-    /// A cross of the segments `anchor ± axes[k]`.
-    pub fn cross(anchor: [f64; 3], axes: [[f64; 3]; 2]) -> Self {
-        Self {
-            anchor,
-            shape: GlyphShape::Cross(axes),
-        }
-    }
-
-    fn is_finite(&self) -> bool {
-        let vectors: &[[f64; 3]] = match &self.shape {
-            GlyphShape::Cross(axes) => axes,
-            GlyphShape::Arrow(v) => std::slice::from_ref(v),
-        };
-        std::iter::once(&self.anchor)
-            .chain(vectors)
-            .flatten()
-            .all(|x| x.is_finite())
-    }
-}
-
-/// Scales every arrow by one factor so that the longest has length `longest` (crosses are
-/// left alone), and returns the factor: a field of arrows keeps its relative lengths. Arrows
-/// of non-finite length are ignored for the maximum; if every arrow is zero the factor is 0.
-///
-/// # Example
-/// ```
-/// use dg_render::{Glyph, GlyphShape, scale_arrows};
-/// let mut glyphs = [Glyph::arrow([0.0; 3], [3.0, 4.0, 0.0]), Glyph::arrow([0.0; 3], [1.0, 0.0, 0.0])];
-/// assert_eq!(scale_arrows(&mut glyphs, 0.5), 0.1);
-/// assert_eq!(glyphs[1].shape, GlyphShape::Arrow([0.1, 0.0, 0.0]));
-/// ```
-pub fn scale_arrows(glyphs: &mut [Glyph], longest: f64) -> f64 {
-    let length = |v: &[f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    let max = glyphs
-        .iter()
-        .filter_map(|g| match &g.shape {
-            GlyphShape::Arrow(v) => Some(length(v)),
-            GlyphShape::Cross(_) => None,
-        })
-        .filter(|l| l.is_finite())
-        .fold(0.0, f64::max);
-    let factor = if max > 0.0 { longest / max } else { 0.0 };
-    for g in glyphs {
-        if let GlyphShape::Arrow(v) = &mut g.shape {
-            *v = v.map(|x| x * factor);
-        }
-    }
-    factor
 }
 
 /// What to draw: a triangle mesh with optional values, normals and glyphs.
