@@ -17,12 +17,12 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use dg_cli::render::{ColourMapChoice, Projection, RenderOptions, UpAxis, View};
 use dg_core::{Sphere, Vector3};
 use dg_geodesic::{GeodesicSolver, GeodesicSource};
 use dg_mesh::generators::{self, Jitter};
 use dg_mesh::io::{WriteOptions, write_mesh};
 use dg_mesh::{TriMesh, VertexId};
+use dg_render::{ColourMapChoice, Projection, RenderOptions, UpAxis, View};
 use mesh_blend::{Execution, PointEvaluation, PoissonOptions, PoissonTarget, poisson_disk_samples};
 
 use crate::cli::Globals;
@@ -203,22 +203,14 @@ fn render_options(
     range: Option<(f64, f64)>,
     isolines: usize,
 ) -> RenderOptions {
-    RenderOptions {
-        width: sizes.width,
-        height: sizes.height,
-        view: View {
-            azimuth_deg: 35.0,
-            elevation_deg: 25.0,
-            up: UpAxis::Z,
-        },
-        projection: Projection::default(),
-        colour_map: ColourMapChoice::Auto,
-        range,
-        isolines,
-        shading: true,
-        colour_bar: true,
-        title: title.to_string(),
-    }
+    RenderOptions::default()
+        .with_size(sizes.width, sizes.height)
+        .with_view(View::new(35.0, 25.0, UpAxis::Z))
+        .with_projection(Projection::default())
+        .with_colour_map(ColourMapChoice::Auto)
+        .with_range(range)
+        .with_isolines(isolines)
+        .with_title(title)
 }
 
 /// A common colour range for the panels: the 1st to 99th percentile of their finite values.
@@ -244,9 +236,9 @@ fn common_range(drawings: &[&Drawing]) -> Option<(f64, f64)> {
     }
 }
 
-fn panel(drawing: &Drawing, options: &RenderOptions) -> Result<dg_cli::render::Image> {
+fn panel(drawing: &Drawing, options: &RenderOptions) -> Result<dg_render::Image> {
     let scene = drawing.scene();
-    Ok(dg_cli::render::render(&scene, options)?.image)
+    Ok(dg_render::render(&scene, options)?.image)
 }
 
 fn write_ply(path: &Path, drawing: &Drawing, name: &str) -> Result<()> {
@@ -287,7 +279,7 @@ fn write_figure(dir: &Path, sizes: &Sizes, fig: &Figure) -> Result<()> {
         ),
         ("fine reference".to_string(), panel(&fig.fine, &options)?),
     ];
-    let image = picture::side_by_side(&panels);
+    let image = dg_render::side_by_side(&panels)?;
     let png = dir.join(format!("{}.png", fig.name));
     image.write_png(&png)?;
     write_ply(&dir.join(format!("{}.ply", fig.name)), &fig.ours, fig.name)?;

@@ -3,7 +3,7 @@
 use std::io::Write;
 use std::path::Path;
 
-use super::RenderError;
+use crate::RenderError;
 
 /// An 8-bit sRGB colour.
 pub type Rgb = [u8; 3];
@@ -21,6 +21,11 @@ pub struct Image {
 
 impl Image {
     /// A `width × height` image filled with `colour`.
+    ///
+    /// # Panics
+    /// Like [`Vec::with_capacity`], if `3 · width · height` bytes overflow `usize` or cannot be
+    /// allocated. [`render`](crate::render) and [`side_by_side`](crate::side_by_side) check
+    /// their sizes against [`MAX_PIXELS`](crate::MAX_PIXELS) first.
     pub fn new(width: u32, height: u32, colour: Rgb) -> Self {
         let n = width as usize * height as usize;
         let mut data = Vec::with_capacity(3 * n);
@@ -92,10 +97,25 @@ impl Image {
 
     /// Fills the axis-aligned rectangle `[x0, x0+w) × [y0, y0+h)` (clipped to the image).
     pub fn fill_rect(&mut self, x0: i64, y0: i64, w: i64, h: i64, colour: Rgb) {
-        for y in y0..y0 + h {
-            for x in x0..x0 + w {
+        let xs = x0.max(0)..x0.saturating_add(w).min(i64::from(self.width));
+        for y in y0.max(0)..y0.saturating_add(h).min(i64::from(self.height)) {
+            for x in xs.clone() {
                 self.set_pixel(x, y, colour);
             }
+        }
+    }
+
+    /// Copies `other` into this image with its top-left corner at `(x0, y0)`, clipped to this
+    /// image.
+    pub fn paste(&mut self, other: &Image, x0: u32, y0: u32) {
+        let w = other.width.min(self.width.saturating_sub(x0)) as usize;
+        if w == 0 {
+            return;
+        }
+        for y in 0..other.height.min(self.height.saturating_sub(y0)) {
+            let src = other.offset(0, y);
+            let dst = self.offset(x0, y0 + y);
+            self.data[dst..dst + 3 * w].copy_from_slice(&other.data[src..src + 3 * w]);
         }
     }
 
@@ -158,7 +178,29 @@ mod tests {
         img.blend_pixel(1, 1, [200, 100, 50], 0.5);
         assert_eq!(img.pixel(1, 1), [100, 50, 25]);
         img.blend_pixel(5, 5, [1, 1, 1], 1.0); // outside: ignored
+        // Clipped without overflow.
+        img.fill_rect(-5, 1, i64::MAX, i64::MAX, [7, 7, 7]);
+        img.fill_rect(i64::MAX - 1, 0, i64::MAX, 1, [9, 9, 9]);
+        assert_eq!(img.pixel(0, 1), [7, 7, 7]);
+        assert_eq!(img.pixel(1, 1), [7, 7, 7]);
         img.set_pixel(-1, 0, [1, 1, 1]);
         assert_eq!(img.pixel(0, 0), [0, 0, 0]);
+    }
+
+    #[test]
+    fn pasting_copies_the_overlap_and_clips_the_rest() {
+        let mut img = Image::new(4, 3, WHITE);
+        let mut patch = Image::new(3, 3, [9, 9, 9]);
+        patch.set_pixel(0, 0, [1, 2, 3]);
+        img.paste(&patch, 2, 1);
+        assert_eq!(img.pixel(2, 1), [1, 2, 3]);
+        assert_eq!(img.pixel(3, 2), [9, 9, 9]);
+        assert_eq!(img.pixel(1, 1), WHITE);
+        assert_eq!(img.pixel(3, 0), WHITE);
+        img.paste(&patch, 10, 10); // entirely outside: nothing happens
+        img.paste(&patch, 10, 0);
+        img.paste(&patch, 0, 10);
+        img.paste(&patch, 0, 0);
+        assert_eq!(img.pixel(0, 0), [1, 2, 3]);
     }
 }
