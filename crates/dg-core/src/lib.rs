@@ -44,7 +44,11 @@
 //! - [`Parallelism`]: the one parallelism choice of every options struct in the workspace.
 //! - [`SurfaceJet`], [`FieldJet`]: 2-jets; [`LocalParametrization`], [`LocalField`]: the traits.
 //! - [`Quadric`], [`QuadraticField`], [`AffineMap2`]: quadratic patches and their closed-form
-//!   affine reparametrization and blending.
+//!   affine reparametrization and blending (the paper's patch in log-map coordinates).
+//! - [`HeightPatch`], [`PolynomialField`], [`MonomialBasis`]: polynomial height patches and
+//!   scalar fields of degree 2, 3 and 4 over a tangent frame, in scaled monomials
+//!   `(s/h)^a (t/h)^b` (the degree-4 jets of `docs/METHOD.md`); [`Patch`]: either kind of
+//!   vertex patch, chosen at run time.
 //! - [`JetGeometry`] and the free functions of [`operators`]: metric, normal, curvatures,
 //!   Christoffel symbols, gradient, Hessian, Laplacian, divergence.
 //! - [`surfaces`]: plane, sphere, cylinder, torus, ellipsoid, Monge patches, helicoid, with exact
@@ -58,6 +62,8 @@ pub mod jet;
 pub mod operators;
 pub mod parallelism;
 pub mod param;
+pub mod patch;
+pub mod polynomial;
 pub mod quadric;
 pub mod real;
 pub mod surfaces;
@@ -73,6 +79,10 @@ pub use operators::{
 };
 pub use parallelism::Parallelism;
 pub use param::{LocalField, LocalParametrization};
+pub use patch::Patch;
+pub use polynomial::{
+    EXPONENTS, HeightPatch, MAX_DEGREE, MAX_MONOMIALS, MonomialBasis, PolynomialField, n_monomials,
+};
 pub use quadric::{AffineMap2, QuadraticField, Quadric};
 pub use real::{Real, epsilon, from_usize, lit, to_f64};
 pub use surfaces::{

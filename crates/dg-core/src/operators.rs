@@ -12,7 +12,7 @@
 //! `L⁻ᵀ A L⁻¹`. Applying a symmetric solver to the non-symmetric `G⁻¹ A` would be wrong.
 
 use crate::{
-    FieldJet, Matrix2, OperatorError, Real, SurfaceJet, Vector2, Vector3, epsilon, lit,
+    FieldJet, Matrix2, Matrix3, OperatorError, Real, SurfaceJet, Vector2, Vector3, epsilon, lit,
     symmetric_eigen2,
 };
 
@@ -78,6 +78,10 @@ pub struct FieldOperators<T: Real> {
     pub gradient: Vector3<T>,
     /// Covariant Hessian components in the patch coordinates.
     pub hessian: Matrix2<T>,
+    /// The same Hessian as a world-space tangent tensor (3×3, symmetric):
+    /// `Σ Hess_ab g^ac g^bd x_c ⊗ x_d`, so that `uᵀ H v = Hess(u, v)` for tangent vectors
+    /// `u, v` and `H n = 0` ([`JetGeometry::tangent_tensor`]).
+    pub tangent_hessian: Matrix3<T>,
     /// Hessian eigenvalues and eigenvectors relative to the metric.
     pub hessian_eigen: HessianEigen<T>,
     /// Laplace–Beltrami `Δf = tr(G⁻¹ Hess)`.
@@ -301,6 +305,24 @@ impl<T: Real> JetGeometry<T> {
         Matrix2::new(f.f_ss - corr(0, 0), h_st, h_st, f.f_tt - corr(1, 1))
     }
 
+    /// A symmetric 2-tensor given by its patch components `a_ab` as a world-space tangent
+    /// tensor: `Σ a_ab g^ac g^bd x_c ⊗ x_d = P a Pᵀ` with `P = J G⁻¹` (3×2), so that
+    /// `(J w)ᵀ (P a Pᵀ) (J w') = wᵀ a w'` and the normal is in its kernel. Frame choices of the
+    /// patch do not show in the result.
+    pub fn tangent_tensor(&self, a: &Matrix2<T>) -> Matrix3<T> {
+        let gi = &self.inverse_metric;
+        let p0 = self.jet.x_s * gi[(0, 0)] + self.jet.x_t * gi[(1, 0)];
+        let p1 = self.jet.x_s * gi[(0, 1)] + self.jet.x_t * gi[(1, 1)];
+        let p = nalgebra::Matrix3x2::from_columns(&[p0, p1]);
+        p * a * p.transpose()
+    }
+
+    /// The covariant Hessian of `f` as a world-space tangent tensor (3×3):
+    /// `Σ Hess_ab g^ac g^bd x_c ⊗ x_d` ([`tangent_tensor`](Self::tangent_tensor)).
+    pub fn tangent_hessian(&self, f: &FieldJet<T>) -> Matrix3<T> {
+        self.tangent_tensor(&self.covariant_hessian(f))
+    }
+
     /// Eigenvalues of the generalised problem `Hess v = λ G v` with 3D unit eigenvectors.
     pub fn hessian_eigen_of(&self, hessian: &Matrix2<T>) -> HessianEigen<T> {
         let eig = symmetric_eigen2(&self.in_frame(hessian));
@@ -373,6 +395,7 @@ impl<T: Real> JetGeometry<T> {
             value: f.f,
             gradient: self.gradient(f),
             hessian,
+            tangent_hessian: self.tangent_tensor(&hessian),
             hessian_eigen: self.hessian_eigen_of(&hessian),
             laplacian: gi[(0, 0)] * hessian[(0, 0)]
                 + two * gi[(0, 1)] * hessian[(0, 1)]
@@ -446,6 +469,8 @@ free_fn!(/// Covariant Hessian components `f_ab − Γᶜ_ab f_c`.
     covariant_hessian (field) -> Matrix2<T> = covariant_hessian);
 free_fn!(/// Hessian eigenvalues relative to the metric, with 3D eigenvectors.
     hessian_eigen (field) -> HessianEigen<T> = hessian_eigen);
+free_fn!(/// Covariant Hessian as a world-space tangent tensor `Σ Hess_ab g^ac g^bd x_c ⊗ x_d`.
+    tangent_hessian (field) -> Matrix3<T> = tangent_hessian);
 free_fn!(/// Laplace–Beltrami `Δf = tr(G⁻¹ Hess f)`.
     laplace_beltrami (field) -> T = laplacian);
 

@@ -65,6 +65,25 @@ pub fn check_surface<T: Real, S: AnalyticSurface<T>>(
     for (a, b) in [(0, 0), (0, 1), (1, 1)] {
         assert_close!(h[(a, b)], expected[(a, b)], hscale);
     }
+    // The world-space tangent Hessian is (Jᵀ∇²F J + (∇F·n) II) pulled to world space by
+    // P = J G⁻¹ (computed here from the jet, not by the library): P (·) Pᵀ, tangent and
+    // symmetric, with the normal in its kernel.
+    let gm = jac.transpose() * jac;
+    let gi = gm.try_inverse().expect("regular jet");
+    let p = jac * gi;
+    let world = p * expected * p.transpose();
+    let tangent_hessian = g.tangent_hessian(&fj);
+    let wscale = fscale * (1.0 + to_f64(gi.norm()));
+    for a in 0..3 {
+        for b in 0..3 {
+            assert_close!(tangent_hessian[(a, b)], world[(a, b)], wscale);
+            assert_close!(tangent_hessian[(a, b)], tangent_hessian[(b, a)], wscale);
+        }
+    }
+    assert_close!((tangent_hessian * n).norm(), T::zero(), wscale);
+    assert_eq!(g.field_operators(&fj).tangent_hessian, tangent_hessian);
+    // Its trace is the Laplacian.
+    assert_close!(tangent_hessian.trace(), g.laplacian(&fj), wscale);
     // Δf = tr_R3 ∇²F − ∂²F/∂n² − 2H ∂F/∂n.
     let two: T = lit(2.0);
     let lap = hess_f.trace() - n.dot(&(hess_f * n)) - two * g.mean_curvature() * grad_f.dot(&n);

@@ -6,4 +6,5 @@ mod closed_forms;
 mod degenerate;
 mod identities;
 mod invariance;
+mod polynomial;
 mod quadric;

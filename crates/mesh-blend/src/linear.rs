@@ -47,17 +47,6 @@ impl<T: Real> VertexEstimate<T> {
         self.geometry
             .field_operators(&f.field_jet(T::zero(), T::zero()))
     }
-
-    /// A symmetric 2-tensor given by its components `a` in the vertex patch coordinates, as a
-    /// 3×3 tangent tensor `P a Pᵀ` with `P = J G⁻¹` (so `(J x)ᵀ T (J y) = xᵀ a y`).
-    fn tangent_tensor(&self, a: &Matrix2<T>) -> Matrix3<T> {
-        let j = self.geometry.jet();
-        let gi = self.geometry.inverse_metric();
-        let p0 = j.x_s * gi[(0, 0)] + j.x_t * gi[(1, 0)];
-        let p1 = j.x_s * gi[(0, 1)] + j.x_t * gi[(1, 1)];
-        let p = nalgebra::Matrix3x2::from_columns(&[p0, p1]);
-        p * a * p.transpose()
-    }
 }
 
 /// The minimal rotation taking unit `a` to unit `b`, or `None` when they are opposite.
@@ -137,13 +126,18 @@ impl<T: Real> LinearPoint<T> {
         values[0] * self.bary[0] + values[1] * self.bary[1] + values[2] * self.bary[2]
     }
 
-    /// A blend of three 3×3 tangent tensors, rotated into the face plane, as frame components.
-    fn blend_tensors(&self, tensors: [Matrix3<T>; 3]) -> Matrix2<T> {
+    /// A blend of three 3×3 tangent tensors, rotated into the face plane.
+    fn blend_world(&self, tensors: [Matrix3<T>; 3]) -> Matrix3<T> {
         let mut sum = Matrix3::zeros();
         for c in 0..3 {
             let r = &self.rotations[c];
             sum += r * tensors[c] * r.transpose() * self.bary[c];
         }
+        sum
+    }
+
+    /// A world tangent tensor of the face plane as frame components.
+    fn frame_components(&self, sum: &Matrix3<T>) -> Matrix2<T> {
         let (s, t) = (&self.frame.s_axis, &self.frame.t_axis);
         let (a, b, d) = (s.dot(&(sum * s)), s.dot(&(sum * t)), t.dot(&(sum * t)));
         Matrix2::new(a, b, b, d)
@@ -173,7 +167,7 @@ impl<T: Real> LinearPoint<T> {
             let p = &k.principal;
             p.d1 * p.d1.transpose() * p.k1 + p.d2 * p.d2.transpose() * p.k2
         });
-        let eig = symmetric_eigen2(&self.blend_tensors(tensors));
+        let eig = symmetric_eigen2(&self.frame_components(&self.blend_world(tensors)));
         let d1 = self.frame.to_world(&eig.v_max);
         Ok(PointGeometry {
             position: self.position,
@@ -222,14 +216,15 @@ impl<T: Real> LinearPoint<T> {
         for c in 0..3 {
             gradient += self.rotations[c] * ops[c].gradient * self.bary[c];
         }
-        let tensors: [Matrix3<T>; 3] =
-            std::array::from_fn(|c| self.estimates[c].tangent_tensor(&ops[c].hessian));
-        let hessian = self.blend_tensors(tensors);
+        let tensors: [Matrix3<T>; 3] = std::array::from_fn(|c| ops[c].tangent_hessian);
+        let tangent_hessian = self.blend_world(tensors);
+        let hessian = self.frame_components(&tangent_hessian);
         let eig = symmetric_eigen2(&hessian);
         let out = FieldOperators {
             value: self.lerp(ops.map(|o| o.value)),
             gradient,
             hessian,
+            tangent_hessian,
             hessian_eigen: HessianEigen {
                 min: eig.min,
                 max: eig.max,
