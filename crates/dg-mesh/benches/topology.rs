@@ -2,6 +2,7 @@
 //! parallel (rayon default pool) and sequential (one-thread pool / sequential path).
 
 use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
+use dg_core::Parallelism;
 use dg_mesh::TriMesh;
 use dg_mesh::generators::{self, Jitter};
 use dg_mesh::polar::{PolarCoordinates, PolarOptions};
@@ -54,13 +55,15 @@ fn bench_polar(c: &mut Criterion) {
         .measurement_time(Duration::from_secs(8));
     for mesh in &meshes {
         let n = mesh.n_faces();
-        for (label, two_ring, parallel) in [
-            ("one_ring/parallel", false, true),
-            ("one_ring/sequential", false, false),
-            ("two_ring/parallel", true, true),
-            ("two_ring/sequential", true, false),
+        for (label, two_ring, parallelism) in [
+            ("one_ring/parallel", false, Parallelism::Rayon),
+            ("one_ring/sequential", false, Parallelism::Sequential),
+            ("two_ring/parallel", true, Parallelism::Rayon),
+            ("two_ring/sequential", true, Parallelism::Sequential),
         ] {
-            let options = PolarOptions { two_ring, parallel };
+            let options = PolarOptions::default()
+                .with_two_ring(two_ring)
+                .with_parallelism(parallelism);
             group.bench_function(BenchmarkId::new(format!("icosphere/{label}"), n), |b| {
                 b.iter(|| black_box(PolarCoordinates::compute_with(mesh, &options)))
             });

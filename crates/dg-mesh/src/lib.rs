@@ -18,7 +18,10 @@
 //!   its position and the vertex/edge it lies on.
 //! - **Local charts.** [`polar::PolarCoordinates`] is the discrete log map of every vertex star
 //!   (angle-rescaled polar coordinates of the 1-ring, the map of any point of the star, and a
-//!   2-ring placed by unfolding): the stencils of the vertex quadric fits (METHOD.md, Step 1).
+//!   2-ring placed by unfolding): the stencils of the vertex quadric fits (`docs/METHOD.md`,
+//!   Step 1). [`RingStencils`] gives the k-ring stencils (k = 1, 2, 3, capped at very high
+//!   valence) and [`TangentFrame`] the tangent-plane domain (projections onto the plane of the
+//!   area-weighted vertex normal) of the degree-4 jet fits.
 //! - **Files.** [`io`] reads OBJ, PLY, OFF and STL and writes OBJ and PLY.
 //! - **Test surfaces.** [`generators`] makes spheres, ellipsoids, tori, planar grids, planar
 //!   Delaunay meshes, cylinders and prisms, optionally jittered *within* the surface.
@@ -85,7 +88,10 @@ mod intrinsic;
 pub mod io;
 mod mesh;
 pub mod polar;
+mod scratch;
+mod stencil;
 mod surface_point;
+mod tangent;
 mod topology;
 
 pub use csr::Csr;
@@ -93,5 +99,7 @@ pub use error::{BarycentricProblem, MeshError};
 pub use ids::{EdgeId, FaceData, FaceId, HalfEdgeId, VertexData, VertexId};
 pub use intrinsic::IntrinsicGeometry;
 pub use mesh::{MeshReport, NEAR_DEGENERATE_ANGLE_DEGREES, TriMesh};
+pub use stencil::{DEFAULT_MAX_POINTS, RingStencils, StencilOptions};
 pub use surface_point::{SurfaceLocation, SurfacePoint, barycentric_tolerance};
+pub use tangent::{TangentFrame, area_weighted_normal, tangent_frames};
 pub use topology::Topology;

@@ -3,11 +3,11 @@
 //! # The rule (METHOD.md, Step 1)
 //! For vertex `i` with CCW fan `fan[0..]` ([`Topology::vertex_fan`]) and star faces
 //! `face[m] = (i, fan[m], fan[m+1])`, let `φ_m` be the corner angle of `face[m]` at `i`
-//! (computed as `atan2(|a×b|, a·b)` with `a = x_{fan[m]} − x_i`, `b = x_{fan[m+1]} − x_i`)
-//! and `Θ = Σ_m φ_m` the total angle. The neighbour `fan[m]` gets the domain coordinates
+//! ([`IntrinsicGeometry::corner_angle`]) and `Θ = Σ_m φ_m` the total angle. The neighbour
+//! `fan[m]` gets the domain coordinates
 //!
 //! ```text
-//! u_m = r_m (cos θ_m, sin θ_m),   θ_m = σ Σ_{l<m} φ_l,   r_m = |x_{fan[m]} − x_i|,
+//! u_m = r_m (cos θ_m, sin θ_m),   θ_m = σ Σ_{l<m} φ_l,   r_m = |x_{fan[m]} − x_i|   (the edge length),
 //! ```
 //!
 //! so angles are measured **counter-clockwise from `fan[0]`**, which sits on the positive
@@ -29,19 +29,28 @@
 //! vertices `p, q` already placed (at `P, Q`) and `w` not yet placed proposes
 //!
 //! ```text
-//! W = P + ξ (Q − P) + η (Q − P)^⊥,   ξ = (x_w − x_p)·e / |e|²,   η = |(x_w − x_p) × e| / |e|²,
+//! W = P + ξ (Q − P) + η (Q − P)^⊥,   ξ = l_pw cos α / l_pq,   η = l_pw sin α / l_pq,
 //! ```
 //!
-//! with `e = x_q − x_p` and `(a, b)^⊥ = (−b, a)`: the real triangle, scaled to the mapped edge
-//! `PQ` and glued to it on the side that keeps the orientation (a similarity, so the shape is
-//! exact). Pass 1 starts from the 1-ring (so it places the vertices across the mapped 1-ring
-//! edges); each later pass starts from everything placed so far. **A vertex proposed by
-//! several faces in the same pass gets the mean of the proposals**; once placed it is not
-//! moved. The passes stop when no face proposes anything. On a flat mesh every proposal is
-//! the exact position, so the 2-ring is an exact isometry too.
+//! with `α` the corner angle at `p` and `l` the edge lengths of the face (read from
+//! [`IntrinsicGeometry`]) and `(a, b)^⊥ = (−b, a)`: the real triangle, scaled to the mapped
+//! edge `PQ` and glued to it on the side that keeps the orientation (a similarity, so the shape
+//! is exact). Pass 1 starts from the 1-ring (so it places the vertices across the mapped
+//! 1-ring edges); each later pass only looks at the faces of the vertices placed by the pass
+//! before, so the placement costs time linear in the number of faces around the 1-ring. **A
+//! vertex proposed by several faces in the same pass gets the mean of the proposals**; once
+//! placed it is not moved. The passes stop when no face proposes anything. On a flat mesh every
+//! proposal is the exact position, so the 2-ring is an exact isometry too.
 //!
-//! All vertices are processed in parallel (rayon) in fixed blocks; the arrays are the same as
-//! with [`PolarOptions::parallel`] off.
+//! At very high valence the 2-ring is cut to the [`PolarOptions::max_two_ring`] entries of
+//! smallest domain radius (placement order kept), so that storage and the fits on it stay
+//! bounded; [`PolarCoordinates::is_two_ring_capped`] reports it.
+//!
+//! # Numerics and layout
+//! Lengths and angles come from [`IntrinsicGeometry`] (overflow-free), so the chart is the same
+//! at any scale (`1e±100` in `f64`) up to rounding, and never NaN: a zero-length edge gives a
+//! [`PolarStatus::DegenerateStar`] and no proposals. Rows are flat ([`Csr`]), built in parallel
+//! in fixed chunks: the arrays do not depend on [`PolarOptions::parallelism`].
 //!
 //! ```
 //! use dg_mesh::{generators, polar::PolarCoordinates, SurfacePoint, VertexId};
@@ -60,29 +69,58 @@
 //! # Ok::<(), dg_mesh::MeshError>(())
 //! ```
 
-use crate::{FaceId, MeshError, SurfacePoint, Topology, TriMesh, VertexId};
-use dg_core::{Real, Vector2, Vector3, epsilon, lit};
-use rayon::prelude::*;
-use std::cell::RefCell;
+use crate::scratch::StampMap;
+use crate::{
+    Csr, FaceId, HalfEdgeId, IntrinsicGeometry, MeshError, SurfacePoint, Topology, TriMesh,
+    VertexId,
+};
+use dg_core::{Parallelism, Real, Vector2, from_usize};
 
-/// Vertices per parallel task.
-const BLOCK: usize = 1024;
+/// The default cap on the 2-ring size (see the [module docs](self)).
+pub const DEFAULT_MAX_TWO_RING: usize = 128;
 
-/// What to compute in [`PolarCoordinates::compute_with`].
+/// Options of [`PolarCoordinates::compute_with`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub struct PolarOptions {
     /// Also place the 2-ring (default `true`).
     pub two_ring: bool,
-    /// Use rayon (default `true`); the result is identical either way.
-    pub parallel: bool,
+    /// The cap on the 2-ring size (default [`DEFAULT_MAX_TWO_RING`]).
+    pub max_two_ring: usize,
+    /// Rayon or the calling thread (default rayon); the result is identical either way.
+    pub parallelism: Parallelism,
 }
 
 impl Default for PolarOptions {
     fn default() -> Self {
         Self {
             two_ring: true,
-            parallel: true,
+            max_two_ring: DEFAULT_MAX_TWO_RING,
+            parallelism: Parallelism::default(),
         }
+    }
+}
+
+impl PolarOptions {
+    /// These options with or without the 2-ring.
+    #[must_use]
+    pub fn with_two_ring(mut self, two_ring: bool) -> Self {
+        self.two_ring = two_ring;
+        self
+    }
+
+    /// These options with another 2-ring cap.
+    #[must_use]
+    pub fn with_max_two_ring(mut self, max_two_ring: usize) -> Self {
+        self.max_two_ring = max_two_ring;
+        self
+    }
+
+    /// These options with another parallelism.
+    #[must_use]
+    pub fn with_parallelism(mut self, parallelism: Parallelism) -> Self {
+        self.parallelism = parallelism;
+        self
     }
 }
 
@@ -102,111 +140,69 @@ pub enum PolarStatus {
     DegenerateStar,
 }
 
+/// Per-vertex scalars of a chart.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct StarInfo<T> {
+    angle_sum: T,
+    angle_scale: T,
+    status: PolarStatus,
+    two_ring_capped: bool,
+}
+
 /// Polar coordinates of every vertex star (see the [module docs](self) for the exact rule).
 #[derive(Clone, Debug)]
 pub struct PolarCoordinates<T> {
-    one_offsets: Vec<u32>,
-    one_ring: Vec<(VertexId, Vector2<T>)>,
-    two_offsets: Vec<u32>,
-    /// The 2-ring entries per block of [`BLOCK`] vertices, as computed (no concatenation
-    /// copy); `two_offsets` index the whole sequence of blocks.
-    two_ring: Vec<Vec<(VertexId, Vector2<T>)>>,
-    star_offsets: Vec<u32>,
+    one_ring: Csr<(VertexId, Vector2<T>)>,
+    two_ring: Csr<(VertexId, Vector2<T>)>,
     /// Per star face: the face and the corner of the centre vertex in it.
-    star: Vec<(FaceId, u8)>,
-    angle_sum: Vec<T>,
-    angle_scale: Vec<T>,
-    status: Vec<PolarStatus>,
+    star: Csr<(FaceId, u8)>,
+    info: Vec<StarInfo<T>>,
     has_two_ring: bool,
 }
 
-/// One block of consecutive vertices and the parts of the flat arrays it owns.
-struct Block<'a, T> {
-    first: usize,
-    end: usize,
-    one: &'a mut [(VertexId, Vector2<T>)],
-    star: &'a mut [(FaceId, u8)],
-    angle_sum: &'a mut [T],
-    angle_scale: &'a mut [T],
-    status: &'a mut [PolarStatus],
+/// Per-task scratch of the 2-ring placement (reused across vertices; never changes results).
+struct Placement<T: Real> {
+    /// Vertex → local index in `nodes`.
+    slots: StampMap,
+    /// Local vertices: id, position once placed, proposal sum and count.
+    nodes: Vec<Node<T>>,
+    /// Candidate faces: `(face, its vertices' local indices in face order)`.
+    faces: Vec<(FaceId, [u32; 3])>,
+    /// Local vertex → candidate faces containing it (flat rows).
+    adjacency_offsets: Vec<u32>,
+    adjacency: Vec<u32>,
+    /// Per candidate face: the last pass that looked at it (`u32::MAX` once all three placed).
+    face_pass: Vec<u32>,
+    frontier: Vec<u32>,
+    proposed: Vec<u32>,
+    two: Vec<(VertexId, Vector2<T>)>,
+    ranked: Vec<(T, u32)>,
 }
 
-/// The 2-ring of one block (its size is only known once placed).
-struct TwoRingOut<T> {
-    lens: Vec<u32>,
-    entries: Vec<(VertexId, Vector2<T>)>,
-}
-
-/// Offsets `0, l_0, l_0 + l_1, …` of a CSR array.
-fn prefix_offsets(lens: impl Iterator<Item = u32>, n: usize) -> Vec<u32> {
-    let mut off = Vec::with_capacity(n + 1);
-    off.push(0u32);
-    let mut acc = 0u32;
-    for l in lens {
-        acc += l;
-        off.push(acc);
-    }
-    off
-}
-
-/// Per-thread scratch: `slots[v].1` is valid when `slots[v].0 == generation` (stamp and slot
-/// side by side, one cache line per lookup).
-#[derive(Default)]
-struct Scratch {
-    slots: Vec<(u32, u32)>,
-    generation: u32,
-}
-
-impl Scratch {
-    fn begin(&mut self, n: usize) {
-        if self.slots.len() < n {
-            self.slots = vec![(0, 0); n];
-            self.generation = 0;
-        }
-        self.generation = self.generation.wrapping_add(1);
-        if self.generation == 0 {
-            self.slots.iter_mut().for_each(|s| s.0 = 0);
-            self.generation = 1;
+impl<T: Real> Placement<T> {
+    fn new() -> Self {
+        Self {
+            slots: StampMap::default(),
+            nodes: Vec::new(),
+            faces: Vec::new(),
+            adjacency_offsets: Vec::new(),
+            adjacency: Vec::new(),
+            face_pass: Vec::new(),
+            frontier: Vec::new(),
+            proposed: Vec::new(),
+            two: Vec::new(),
+            ranked: Vec::new(),
         }
     }
-    #[inline]
-    fn get(&self, v: u32) -> Option<u32> {
-        let (stamp, slot) = self.slots[v as usize];
-        (stamp == self.generation).then_some(slot)
-    }
-    #[inline]
-    fn set(&mut self, v: u32, slot: u32) {
-        self.slots[v as usize] = (self.generation, slot);
-    }
 }
 
-thread_local! {
-    static SCRATCH: RefCell<Scratch> = RefCell::new(Scratch::default());
-}
-
-fn corner_angle<T: Real>(a: &Vector3<T>, b: &Vector3<T>) -> T {
-    a.cross(b).norm().atan2(a.dot(b))
-}
-
-/// Unfolds the CCW face `(p, q, w)` onto the mapped edge `P → Q` (see the module docs).
-fn unfold<T: Real>(
-    xp: &Vector3<T>,
-    xq: &Vector3<T>,
-    xw: &Vector3<T>,
-    pp: &Vector2<T>,
-    qq: &Vector2<T>,
-) -> Option<Vector2<T>> {
-    let e = xq - xp;
-    let e2 = e.norm_squared();
-    if e2 <= T::zero() {
-        return None;
-    }
-    let a = xw - xp;
-    let xi = a.dot(&e) / e2;
-    let eta = a.cross(&e).norm() / e2;
-    let d = qq - pp;
-    let perp = Vector2::new(-d.y, d.x);
-    Some(pp + d * xi + perp * eta)
+#[derive(Clone, Copy)]
+struct Node<T: Real> {
+    id: u32,
+    placed: bool,
+    position: Vector2<T>,
+    sum: Vector2<T>,
+    count: u32,
 }
 
 impl<T: Real> PolarCoordinates<T> {
@@ -215,82 +211,72 @@ impl<T: Real> PolarCoordinates<T> {
         Self::compute_with(mesh, &PolarOptions::default())
     }
 
-    /// Polar coordinates with options (2-ring or not, parallel or sequential).
+    /// Polar coordinates with options (2-ring or not, its cap, parallelism).
     pub fn compute_with(mesh: &TriMesh<T>, options: &PolarOptions) -> Self {
-        let n = mesh.n_vertices();
+        let geometry = IntrinsicGeometry::new_with(mesh, options.parallelism);
+        Self::compute_on(mesh, &geometry, options)
+    }
+
+    /// Polar coordinates from intrinsic geometry the caller already has (of `mesh`).
+    ///
+    /// # Panics
+    /// If `geometry` was computed for a mesh with another number of faces (a contract breach).
+    pub fn compute_on(
+        mesh: &TriMesh<T>,
+        geometry: &IntrinsicGeometry<T>,
+        options: &PolarOptions,
+    ) -> Self {
+        assert_eq!(
+            geometry.lengths().len(),
+            3 * mesh.n_faces(),
+            "PolarCoordinates: intrinsic geometry of another mesh"
+        );
         let topo = mesh.topology();
-        let one_offsets = prefix_offsets(
-            (0..n as u32).map(|v| topo.vertex_fan(VertexId(v)).len() as u32),
+        let n = mesh.n_vertices();
+        let star = Csr::from_fn(n, options.parallelism, |i, out| {
+            let v = VertexId(i as u32);
+            out.extend(
+                topo.vertex_half_edges(v)
+                    .iter()
+                    .map(|h| (h.face(), h.corner() as u8)),
+            );
+        });
+        let (one_ring, info) = Csr::build(
             n,
+            options.parallelism,
+            || (),
+            |_, i, out| one_ring(topo, geometry, VertexId(i as u32), out),
         );
-        let star_offsets = prefix_offsets(
-            (0..n as u32).map(|v| topo.vertex_degree(VertexId(v)) as u32),
-            n,
-        );
-        let mut one_ring = vec![(VertexId(0), Vector2::zeros()); one_offsets[n] as usize];
-        let mut star = vec![(FaceId(0), 0u8); star_offsets[n] as usize];
-        let mut angle_sum = vec![T::zero(); n];
-        let mut angle_scale = vec![T::one(); n];
-        let mut status = vec![PolarStatus::Isolated; n];
-        let mut blocks = Vec::with_capacity(n.div_ceil(BLOCK));
-        {
-            let mut one_rest = &mut one_ring[..];
-            let mut star_rest = &mut star[..];
-            let mut sum_rest = &mut angle_sum[..];
-            let mut scale_rest = &mut angle_scale[..];
-            let mut status_rest = &mut status[..];
-            let mut first = 0;
-            while first < n {
-                let end = (first + BLOCK).min(n);
-                let n_one = (one_offsets[end] - one_offsets[first]) as usize;
-                let n_star = (star_offsets[end] - star_offsets[first]) as usize;
-                let (one, r) = std::mem::take(&mut one_rest).split_at_mut(n_one);
-                one_rest = r;
-                let (st, r) = std::mem::take(&mut star_rest).split_at_mut(n_star);
-                star_rest = r;
-                let (sm, r) = std::mem::take(&mut sum_rest).split_at_mut(end - first);
-                sum_rest = r;
-                let (sc, r) = std::mem::take(&mut scale_rest).split_at_mut(end - first);
-                scale_rest = r;
-                let (stt, r) = std::mem::take(&mut status_rest).split_at_mut(end - first);
-                status_rest = r;
-                blocks.push(Block {
-                    first,
-                    end,
-                    one,
-                    star: st,
-                    angle_sum: sm,
-                    angle_scale: sc,
-                    status: stt,
+        let mut info = info;
+        let two_ring = if options.two_ring {
+            let cap = options.max_two_ring.max(1);
+            let (rows, capped) =
+                Csr::build(n, options.parallelism, Placement::new, |scratch, i, out| {
+                    let v = VertexId(i as u32);
+                    if info[i].status == PolarStatus::Isolated {
+                        return false;
+                    }
+                    two_ring(mesh, topo, geometry, v, one_ring.row(i), cap, scratch, out)
                 });
-                first = end;
+            for (inf, c) in info.iter_mut().zip(capped) {
+                inf.two_ring_capped = c;
             }
-        }
-        let work = |block: Block<'_, T>| compute_block(mesh, block, options.two_ring);
-        let outs: Vec<TwoRingOut<T>> = if options.parallel {
-            blocks.into_par_iter().map(work).collect()
+            rows
         } else {
-            blocks.into_iter().map(work).collect()
+            Csr::from_fn(n, Parallelism::Sequential, |_, _| {})
         };
-        let two_offsets = prefix_offsets(outs.iter().flat_map(|o| o.lens.iter().copied()), n);
-        let two_ring = outs.into_iter().map(|o| o.entries).collect();
         Self {
-            one_offsets,
             one_ring,
-            two_offsets,
             two_ring,
-            star_offsets,
             star,
-            angle_sum,
-            angle_scale,
-            status,
+            info,
             has_two_ring: options.two_ring,
         }
     }
 
     /// Number of vertices covered.
     pub fn n_vertices(&self) -> usize {
-        self.status.len()
+        self.info.len()
     }
 
     /// Whether the 2-ring was computed ([`PolarOptions::two_ring`]).
@@ -304,8 +290,7 @@ impl<T: Real> PolarCoordinates<T> {
     /// # Panics
     /// If `v` is out of range.
     pub fn one_ring(&self, v: VertexId) -> &[(VertexId, Vector2<T>)] {
-        let i = v.index();
-        &self.one_ring[self.one_offsets[i] as usize..self.one_offsets[i + 1] as usize]
+        self.one_ring.row(v.index())
     }
 
     /// The 2-ring of `v` placed by unfolding (module docs), in placement order; empty when
@@ -314,10 +299,15 @@ impl<T: Real> PolarCoordinates<T> {
     /// # Panics
     /// If `v` is out of range.
     pub fn two_ring(&self, v: VertexId) -> &[(VertexId, Vector2<T>)] {
-        let i = v.index();
-        let (block, start) = (i / BLOCK, self.two_offsets[i - i % BLOCK]);
-        &self.two_ring[block]
-            [(self.two_offsets[i] - start) as usize..(self.two_offsets[i + 1] - start) as usize]
+        self.two_ring.row(v.index())
+    }
+
+    /// Whether the 2-ring of `v` was cut to [`PolarOptions::max_two_ring`] entries.
+    ///
+    /// # Panics
+    /// If `v` is out of range.
+    pub fn is_two_ring_capped(&self, v: VertexId) -> bool {
+        self.info[v.index()].two_ring_capped
     }
 
     /// Total angle `Θ = Σ φ_m` at `v` (radians).
@@ -325,7 +315,7 @@ impl<T: Real> PolarCoordinates<T> {
     /// # Panics
     /// If `v` is out of range.
     pub fn angle_sum(&self, v: VertexId) -> T {
-        self.angle_sum[v.index()]
+        self.info[v.index()].angle_sum
     }
 
     /// Angle scale `σ` at `v`: `2π/Θ` inside, `1` on the boundary (and for isolated or
@@ -334,7 +324,7 @@ impl<T: Real> PolarCoordinates<T> {
     /// # Panics
     /// If `v` is out of range.
     pub fn angle_scale(&self, v: VertexId) -> T {
-        self.angle_scale[v.index()]
+        self.info[v.index()].angle_scale
     }
 
     /// Condition of the star of `v`.
@@ -342,12 +332,12 @@ impl<T: Real> PolarCoordinates<T> {
     /// # Panics
     /// If `v` is out of range.
     pub fn status(&self, v: VertexId) -> PolarStatus {
-        self.status[v.index()]
+        self.info[v.index()].status
     }
 
     /// The vertices whose status is [`PolarStatus::DegenerateStar`].
     pub fn degenerate_vertices(&self) -> Vec<VertexId> {
-        (0..self.status.len() as u32)
+        (0..self.info.len() as u32)
             .map(VertexId)
             .filter(|&v| self.status(v) == PolarStatus::DegenerateStar)
             .collect()
@@ -368,7 +358,7 @@ impl<T: Real> PolarCoordinates<T> {
                 n_vertices: self.n_vertices(),
             });
         }
-        let star = &self.star[self.star_offsets[i] as usize..self.star_offsets[i + 1] as usize];
+        let star = self.star.row(i);
         let m = star
             .iter()
             .position(|s| s.0 == point.face)
@@ -383,110 +373,50 @@ impl<T: Real> PolarCoordinates<T> {
     }
 }
 
-fn compute_block<T: Real>(
-    mesh: &TriMesh<T>,
-    block: Block<'_, T>,
-    with_two_ring: bool,
-) -> TwoRingOut<T> {
-    let topo = mesh.topology();
-    let mut out = TwoRingOut {
-        lens: Vec::with_capacity(block.end - block.first),
-        // A regular triangle mesh has twice as many 2-ring as 1-ring vertices: reserve that
-        // (plus slack) so the block's buffer rarely grows and is copied.
-        entries: if with_two_ring {
-            Vec::with_capacity(2 * block.one.len() + block.one.len() / 8)
-        } else {
-            Vec::new()
-        },
-    };
-    SCRATCH.with(|cell| {
-        let mut scratch = cell.borrow_mut();
-        let mut edges: Vec<Vector3<T>> = Vec::new();
-        let mut phi: Vec<T> = Vec::new();
-        let mut placed: Vec<(u32, Vector2<T>)> = Vec::new();
-        let mut candidates: Vec<[u32; 3]> = Vec::new();
-        let mut proposals: Vec<(u32, Vector2<T>, u32)> = Vec::new();
-        let (mut one_pos, mut star_pos) = (0usize, 0usize);
-        for vi in block.first..block.end {
-            let v = VertexId(vi as u32);
-            let n_one = topo.vertex_fan(v).len();
-            let n_star = topo.vertex_degree(v);
-            let ring = &mut block.one[one_pos..one_pos + n_one];
-            let star = &mut block.star[star_pos..star_pos + n_star];
-            one_pos += n_one;
-            star_pos += n_star;
-            let (status, theta, sigma) = one_ring(mesh, v, &mut edges, &mut phi, ring, star);
-            let k = vi - block.first;
-            block.status[k] = status;
-            block.angle_sum[k] = theta;
-            block.angle_scale[k] = sigma;
-            let two_start = out.entries.len();
-            if with_two_ring && status != PolarStatus::Isolated {
-                two_ring(
-                    mesh,
-                    topo,
-                    v,
-                    ring,
-                    &mut scratch,
-                    &mut placed,
-                    &mut candidates,
-                    &mut proposals,
-                    &mut out.entries,
-                );
-            }
-            out.lens.push((out.entries.len() - two_start) as u32);
-        }
-    });
-    out
-}
-
-/// Writes the 1-ring coordinates and star faces of `v` into `ring` and `star`; returns the
-/// status, `Θ` and `σ`. (Positions are finite after validation, so every comparison below is
-/// ordered.)
+/// Writes the 1-ring coordinates of `v` to `out`; returns its scalars.
 fn one_ring<T: Real>(
-    mesh: &TriMesh<T>,
+    topo: &Topology,
+    geometry: &IntrinsicGeometry<T>,
     v: VertexId,
-    edges: &mut Vec<Vector3<T>>,
-    phi: &mut Vec<T>,
-    ring: &mut [(VertexId, Vector2<T>)],
-    star: &mut [(FaceId, u8)],
-) -> (PolarStatus, T, T) {
-    let topo = mesh.topology();
+    out: &mut Vec<(VertexId, Vector2<T>)>,
+) -> StarInfo<T> {
     let fan = topo.vertex_fan(v);
-    let faces = topo.vertex_faces(v);
-    let x = mesh.position(v);
-    for (slot, &f) in star.iter_mut().zip(faces) {
-        let c = mesh.faces()[f.index()]
-            .iter()
-            .position(|&w| w == v.0)
-            .unwrap_or(0);
-        *slot = (f, c as u8);
+    let half_edges = topo.vertex_half_edges(v);
+    let mut info = StarInfo {
+        angle_sum: T::zero(),
+        angle_scale: T::one(),
+        status: PolarStatus::Isolated,
+        two_ring_capped: false,
+    };
+    if half_edges.is_empty() {
+        return info;
     }
-    if faces.is_empty() {
-        return (PolarStatus::Isolated, T::zero(), T::one());
-    }
-    let boundary = topo.is_boundary_vertex(v);
-    let h = faces.len();
+    let boundary = fan.len() > half_edges.len();
     let mut degenerate = false;
-    edges.clear();
-    edges.extend(fan.iter().map(|&w| mesh.position(w) - x));
-    phi.clear();
-    for m in 0..h {
-        let p = corner_angle(&edges[m], &edges[(m + 1) % fan.len()]);
+    let mut theta_total = T::zero();
+    for &h in half_edges {
+        let p = geometry.corner_angle(h);
         degenerate |= p <= T::zero();
-        phi.push(p);
+        theta_total += p;
     }
-    let theta_total = phi.iter().fold(T::zero(), |s, &p| s + p);
-    let sigma = if boundary || theta_total <= epsilon::<T>() {
+    let sigma = if boundary || theta_total <= T::zero() {
         T::one()
     } else {
         T::two_pi() / theta_total
     };
-    degenerate |= theta_total <= epsilon::<T>();
-    degenerate |= phi.iter().any(|&p| sigma * p >= T::pi());
+    degenerate |= theta_total <= T::zero();
+    degenerate |= half_edges
+        .iter()
+        .any(|&h| sigma * geometry.corner_angle(h) >= T::pi());
     let mut theta = T::zero();
-    for (m, (&w, slot)) in fan.iter().zip(ring.iter_mut()).enumerate() {
-        let r = edges[m].norm();
+    for (m, &w) in fan.iter().enumerate() {
+        // Half-edge m runs v → fan[m]; the last fan entry of a boundary vertex is the origin
+        // of the previous half-edge of the last face.
+        let r = if m < half_edges.len() {
+            geometry.length(half_edges[m])
+        } else {
+            geometry.length(half_edges[m - 1].prev())
+        };
         degenerate |= r <= T::zero();
         // θ_0 = 0 exactly: no trigonometry for the first neighbour.
         let (sin, cos) = if m == 0 {
@@ -494,122 +424,214 @@ fn one_ring<T: Real>(
         } else {
             theta.sin_cos()
         };
-        *slot = (w, Vector2::new(r * cos, r * sin));
-        if m < h {
-            theta += sigma * phi[m];
+        out.push((w, Vector2::new(r * cos, r * sin)));
+        if m < half_edges.len() {
+            theta += sigma * geometry.corner_angle(half_edges[m]);
         }
     }
-    let status = if degenerate {
+    info.angle_sum = theta_total;
+    info.angle_scale = sigma;
+    info.status = if degenerate {
         PolarStatus::DegenerateStar
     } else {
         PolarStatus::Regular
     };
-    (status, theta_total, sigma)
+    info
 }
 
-/// Appends the 2-ring placement of `v` (module docs) to `two`.
-///
-/// Candidate faces are kept with their vertex ids (no re-reading of the face array per pass)
-/// and compacted in place after each pass, in their original order, so proposals and
-/// placements come in the same order as a naive scan that removes used faces one by one.
+/// The proposal of the CCW face whose corner `c` is unplaced: `W` from the placed `P` (corner
+/// `c + 1`) and `Q` (corner `c + 2`), or `None` for a zero-length edge `PQ`.
+fn unfold<T: Real>(
+    geometry: &IntrinsicGeometry<T>,
+    face: FaceId,
+    c: usize,
+    pp: &Vector2<T>,
+    qq: &Vector2<T>,
+) -> Option<Vector2<T>> {
+    // Half-edge p → q is the one leaving corner c + 1; its previous one runs w → p.
+    let h = HalfEdgeId::of_face(face, (c + 1) % 3);
+    let l_pq = geometry.length(h);
+    if l_pq <= T::zero() || !l_pq.is_finite() {
+        return None;
+    }
+    let ratio = geometry.length(h.prev()) / l_pq;
+    let (sin, cos) = geometry.corner_angle(h).sin_cos();
+    let (xi, eta) = (ratio * cos, ratio * sin);
+    let d = qq - pp;
+    let perp = Vector2::new(-d.y, d.x);
+    Some(pp + d * xi + perp * eta)
+}
+
+/// Places the 2-ring of `v` (module docs) into `out`; returns whether it was capped.
 #[allow(clippy::too_many_arguments)]
 fn two_ring<T: Real>(
     mesh: &TriMesh<T>,
     topo: &Topology,
+    geometry: &IntrinsicGeometry<T>,
     v: VertexId,
     ring: &[(VertexId, Vector2<T>)],
-    scratch: &mut Scratch,
-    placed: &mut Vec<(u32, Vector2<T>)>,
-    candidates: &mut Vec<[u32; 3]>,
-    proposals: &mut Vec<(u32, Vector2<T>, u32)>,
-    two: &mut Vec<(VertexId, Vector2<T>)>,
-) {
-    scratch.begin(mesh.n_vertices());
-    placed.clear();
-    candidates.clear();
-    placed.push((v.0, Vector2::zeros()));
-    scratch.set(v.0, 0);
+    cap: usize,
+    s: &mut Placement<T>,
+    out: &mut Vec<(VertexId, Vector2<T>)>,
+) -> bool {
+    s.slots.begin(mesh.n_vertices());
+    s.nodes.clear();
+    s.faces.clear();
+    s.two.clear();
+    let node = |id: u32, placed: bool, position: Vector2<T>| Node {
+        id,
+        placed,
+        position,
+        sum: Vector2::zeros(),
+        count: 0,
+    };
+    s.slots.set(v.0, 0);
+    s.nodes.push(node(v.0, true, Vector2::zeros()));
     for &(w, u) in ring {
-        if scratch.get(w.0).is_none() {
-            scratch.set(w.0, placed.len() as u32);
-            placed.push((w.0, u));
+        if s.slots.get(w.0).is_none() {
+            s.slots.set(w.0, s.nodes.len() as u32);
+            s.nodes.push(node(w.0, true, u));
         }
     }
-    let n_ring = placed.len() as u32;
+    let n_ring = s.nodes.len() as u32;
     // Faces touching the 1-ring but not v, each listed once (by its first 1-ring vertex).
-    // Face `m` of `a` is `(a, fan_a[m], fan_a[m+1])` (CCW), read from the fan of `a`
-    // instead of the face array.
+    let faces = mesh.faces();
     for slot in 1..n_ring {
-        let a = placed[slot as usize].0;
-        let fan_a = topo.vertex_fan(VertexId(a));
-        for m in 0..topo.vertex_degree(VertexId(a)) {
-            let gv = [a, fan_a[m].0, fan_a[(m + 1) % fan_a.len()].0];
+        let a = VertexId(s.nodes[slot as usize].id);
+        for &f in topo.vertex_faces(a) {
+            let gv = faces[f.index()];
             let mut first = u32::MAX;
             let mut touches_v = false;
             for &w in &gv {
-                match scratch.get(w) {
+                match s.slots.get(w) {
                     Some(0) => touches_v = true,
-                    Some(s) if s < n_ring => first = first.min(s),
+                    Some(k) if k < n_ring => first = first.min(k),
                     _ => {}
                 }
             }
-            if !touches_v && first == slot {
-                candidates.push(gv);
+            if touches_v || first != slot {
+                continue;
+            }
+            let mut local = [0u32; 3];
+            for (k, &w) in gv.iter().enumerate() {
+                local[k] = match s.slots.get(w) {
+                    Some(k) => k,
+                    None => {
+                        let k = s.nodes.len() as u32;
+                        s.slots.set(w, k);
+                        s.nodes.push(node(w, false, Vector2::zeros()));
+                        k
+                    }
+                };
+            }
+            s.faces.push((f, local));
+        }
+    }
+    // Local vertex → candidate faces, by counting.
+    let n_nodes = s.nodes.len();
+    s.adjacency_offsets.clear();
+    s.adjacency_offsets.resize(n_nodes + 1, 0);
+    for (_, local) in &s.faces {
+        for &k in local {
+            s.adjacency_offsets[k as usize + 1] += 1;
+        }
+    }
+    for k in 0..n_nodes {
+        s.adjacency_offsets[k + 1] += s.adjacency_offsets[k];
+    }
+    s.adjacency.clear();
+    s.adjacency.resize(s.adjacency_offsets[n_nodes] as usize, 0);
+    {
+        let mut fill: Vec<u32> = s.adjacency_offsets[..n_nodes].to_vec();
+        for (fi, (_, local)) in s.faces.iter().enumerate() {
+            for &k in local {
+                s.adjacency[fill[k as usize] as usize] = fi as u32;
+                fill[k as usize] += 1;
             }
         }
     }
-    let pos = mesh.positions();
-    loop {
-        proposals.clear();
-        let mut keep = 0;
-        for k in 0..candidates.len() {
-            let gv = candidates[k];
-            let slots = gv.map(|w| scratch.get(w));
-            let n_placed = slots.iter().filter(|s| s.is_some()).count();
-            if n_placed < 2 {
-                candidates[keep] = gv;
-                keep += 1;
-                continue;
-            }
-            if n_placed == 3 {
-                continue;
-            }
-            // Rotate so that the unplaced vertex is corner 2: face (p, q, w) CCW.
-            let c = slots.iter().position(Option::is_none).unwrap_or(2);
-            let (p, q, w) = (gv[(c + 1) % 3], gv[(c + 2) % 3], gv[c]);
-            let (sp, sq) = (
-                slots[(c + 1) % 3].unwrap_or(0),
-                slots[(c + 2) % 3].unwrap_or(0),
+    s.face_pass.clear();
+    s.face_pass.resize(s.faces.len(), 0);
+    s.frontier.clear();
+    s.frontier.extend(1..n_ring);
+    let mut pass = 0u32;
+    while !s.frontier.is_empty() {
+        pass += 1;
+        s.proposed.clear();
+        for fk in 0..s.frontier.len() {
+            let x = s.frontier[fk] as usize;
+            let (lo, hi) = (
+                s.adjacency_offsets[x] as usize,
+                s.adjacency_offsets[x + 1] as usize,
             );
-            if let Some(wpos) = unfold(
-                &pos[p as usize],
-                &pos[q as usize],
-                &pos[w as usize],
-                &placed[sp as usize].1,
-                &placed[sq as usize].1,
-            ) {
-                match proposals.iter_mut().find(|pr| pr.0 == w) {
-                    Some(pr) => {
-                        pr.1 += wpos;
-                        pr.2 += 1;
+            for a in lo..hi {
+                let fi = s.adjacency[a] as usize;
+                if s.face_pass[fi] >= pass {
+                    continue; // done, or already looked at in this pass
+                }
+                let (face, local) = s.faces[fi];
+                let placed = local.map(|k| s.nodes[k as usize].placed);
+                let n_placed = placed.iter().filter(|&&p| p).count();
+                if n_placed == 3 {
+                    s.face_pass[fi] = u32::MAX;
+                    continue;
+                }
+                if n_placed < 2 {
+                    continue; // looked at again when a second vertex is placed
+                }
+                s.face_pass[fi] = pass;
+                let c = placed.iter().position(|&p| !p).unwrap_or(2);
+                let (pk, qk, wk) = (
+                    local[(c + 1) % 3] as usize,
+                    local[(c + 2) % 3] as usize,
+                    local[c] as usize,
+                );
+                let (pp, qq) = (s.nodes[pk].position, s.nodes[qk].position);
+                if let Some(w) = unfold(geometry, face, c, &pp, &qq) {
+                    let node = &mut s.nodes[wk];
+                    if node.count == 0 {
+                        s.proposed.push(wk as u32);
                     }
-                    None => proposals.push((w, wpos, 1)),
+                    node.sum += w;
+                    node.count += 1;
                 }
             }
         }
-        candidates.truncate(keep);
-        if proposals.is_empty() {
-            break;
-        }
-        for &(w, sum, count) in proposals.iter() {
-            let u = if count == 1 {
-                sum
+        s.frontier.clear();
+        for k in 0..s.proposed.len() {
+            let wk = s.proposed[k] as usize;
+            let node = &mut s.nodes[wk];
+            let u = if node.count == 1 {
+                node.sum
             } else {
-                sum / lit::<T>(f64::from(count))
+                node.sum / from_usize::<T>(node.count as usize)
             };
-            scratch.set(w, placed.len() as u32);
-            placed.push((w, u));
-            two.push((VertexId(w), u));
+            node.placed = true;
+            node.position = u;
+            s.two.push((VertexId(node.id), u));
+            s.frontier.push(wk as u32);
         }
     }
+    let capped = s.two.len() > cap;
+    if capped {
+        // Keep the `cap` entries of smallest radius, in placement order.
+        s.ranked.clear();
+        s.ranked.extend(
+            s.two
+                .iter()
+                .enumerate()
+                .map(|(k, (_, u))| (u.norm(), k as u32)),
+        );
+        s.ranked.select_nth_unstable_by(cap - 1, |a, b| {
+            a.0.partial_cmp(&b.0)
+                .unwrap_or(core::cmp::Ordering::Equal)
+                .then(a.1.cmp(&b.1))
+        });
+        s.ranked.truncate(cap);
+        s.ranked.sort_unstable_by_key(|r| r.1);
+        out.extend(s.ranked.iter().map(|r| s.two[r.1 as usize]));
+    } else {
+        out.extend_from_slice(&s.two);
+    }
+    capped
 }

@@ -3,6 +3,7 @@
 
 use crate::common::round_off;
 use crate::real_tests;
+use dg_core::Parallelism;
 use dg_core::{Real, Vector2, lit, to_f64};
 use dg_mesh::generators::{self, Jitter};
 use dg_mesh::polar::{PolarCoordinates, PolarOptions, PolarStatus};
@@ -262,13 +263,8 @@ fn two_ring_contents<T: Real>() {
     let grid = generators::planar_grid::<T>(7, 7, T::one(), T::one()).unwrap();
     let polar = PolarCoordinates::compute(&grid);
     assert_eq!(polar.two_ring(VertexId(24)).len(), 12);
-    let light = PolarCoordinates::compute_with(
-        &grid,
-        &PolarOptions {
-            two_ring: false,
-            parallel: true,
-        },
-    );
+    let light =
+        PolarCoordinates::compute_with(&grid, &PolarOptions::default().with_two_ring(false));
     assert!(!light.has_two_ring() && light.two_ring(VertexId(24)).is_empty());
     assert_eq!(light.one_ring(VertexId(24)), polar.one_ring(VertexId(24)));
 }
@@ -279,10 +275,7 @@ fn parallel_equals_sequential<T: Real>() {
     let par = PolarCoordinates::compute(&mesh);
     let seq = PolarCoordinates::compute_with(
         &mesh,
-        &PolarOptions {
-            two_ring: true,
-            parallel: false,
-        },
+        &PolarOptions::default().with_parallelism(Parallelism::Sequential),
     );
     for vi in 0..mesh.n_vertices() as u32 {
         let v = VertexId(vi);
@@ -291,6 +284,82 @@ fn parallel_equals_sequential<T: Real>() {
         assert_eq!(par.angle_sum(v), seq.angle_sum(v));
         assert_eq!(par.status(v), seq.status(v));
     }
+}
+
+/// The chart of a mesh scaled by `λ` is the chart scaled by `λ` (angles unchanged), at
+/// `λ = 1e±100` in f64 and `1e±15` in f32: no overflow, no NaN.
+fn scale_invariance<T: Real>() {
+    let mesh =
+        generators::torus_with::<T>(T::one(), lit(0.3), 24, 12, &Jitter::new(0.3, 4)).unwrap();
+    let base = PolarCoordinates::compute(&mesh);
+    let exponent = if dg_core::to_f64(dg_core::epsilon::<T>()) < 1e-10 {
+        100
+    } else {
+        15
+    };
+    for lambda in [
+        lit::<T>(10f64.powi(exponent)),
+        lit::<T>(10f64.powi(-exponent)),
+    ] {
+        let scaled = mesh
+            .try_with_positions(mesh.positions().iter().map(|p| p * lambda).collect())
+            .unwrap();
+        let polar = PolarCoordinates::compute(&scaled);
+        for vi in 0..mesh.n_vertices() as u32 {
+            let v = VertexId(vi);
+            assert_eq!(polar.status(v), base.status(v));
+            let tol = lit::<T>(64.0) * dg_core::epsilon::<T>();
+            assert!((polar.angle_sum(v) - base.angle_sum(v)).abs() <= tol * base.angle_sum(v));
+            for (ring, base_ring) in [
+                (polar.one_ring(v), base.one_ring(v)),
+                (polar.two_ring(v), base.two_ring(v)),
+            ] {
+                assert_eq!(ring.len(), base_ring.len());
+                for ((w, u), (bw, bu)) in ring.iter().zip(base_ring) {
+                    assert_eq!(w, bw);
+                    let expected = bu * lambda;
+                    assert!(u.iter().all(|x| x.is_finite()));
+                    assert!(
+                        (u - expected).norm() <= lit::<T>(1e3) * tol * expected.norm().max(lambda)
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// A bipyramid with two apexes of valence 600: every rim vertex sees the whole rim in its
+/// 2-ring, which is cut to the cap (nearest first); the apex's 1-ring is the whole rim.
+fn high_valence_two_ring_is_capped<T: Real>() {
+    let n = 600;
+    let mesh = generators::bipyramid::<T>(n, T::one()).unwrap();
+    let cap = 50;
+    let polar =
+        PolarCoordinates::compute_with(&mesh, &PolarOptions::default().with_max_two_ring(cap));
+    let apex = VertexId(n as u32);
+    assert_eq!(polar.one_ring(apex).len(), n);
+    assert_eq!(polar.status(apex), PolarStatus::Regular);
+    let rim = VertexId(0);
+    assert_eq!(polar.one_ring(rim).len(), 4);
+    assert!(polar.is_two_ring_capped(rim));
+    let two = polar.two_ring(rim);
+    assert_eq!(two.len(), cap);
+    // The kept entries are the nearest in the chart: no dropped entry is closer.
+    let full =
+        PolarCoordinates::compute_with(&mesh, &PolarOptions::default().with_max_two_ring(10 * n));
+    assert!(!full.is_two_ring_capped(rim));
+    assert_eq!(full.two_ring(rim).len(), n - 3);
+    let kept_max = two
+        .iter()
+        .map(|(_, u)| u.norm())
+        .fold(T::zero(), |a, b| a.max(b));
+    let dropped: Vec<_> = full
+        .two_ring(rim)
+        .iter()
+        .filter(|(w, _)| !two.iter().any(|(k, _)| k == w))
+        .collect();
+    assert_eq!(dropped.len(), n - 3 - cap);
+    assert!(dropped.iter().all(|(_, u)| u.norm() >= kept_max));
 }
 
 fn degenerate_and_isolated<T: Real>() {
@@ -333,5 +402,7 @@ real_tests!(
     flat_point_map_is_isometric,
     two_ring_contents,
     parallel_equals_sequential,
+    scale_invariance,
+    high_valence_two_ring_is_capped,
     degenerate_and_isolated,
 );

@@ -152,10 +152,13 @@ fn assemble<T: Real>(
 
 /// The polar options a stencil policy needs.
 fn polar_options(options: &FitOptions, parallel: bool) -> PolarOptions {
-    PolarOptions {
-        two_ring: options.stencil != StencilPolicy::OneRing,
-        parallel,
-    }
+    PolarOptions::default()
+        .with_two_ring(options.stencil != StencilPolicy::OneRing)
+        .with_parallelism(if parallel {
+            dg_core::Parallelism::Rayon
+        } else {
+            dg_core::Parallelism::Sequential
+        })
 }
 
 /// Fits every vertex of `mesh` with the default [`FitOptions`] (in parallel).

@@ -314,3 +314,38 @@ pub fn planar_delaunay<T: Real>(
     let points: Vec<[f64; 3]> = tri.pts[..n].iter().map(|p| [p[0], p[1], 0.0]).collect();
     build(&points, faces)
 }
+
+/// The Delaunay triangles (CCW, indices into `pts`) of arbitrary points, with a super-triangle
+/// `1000×` the size of their bounding box (so that the boundary of the result is, up to
+/// round-off, the convex hull of the points).
+pub(crate) fn triangulate(pts: &[[f64; 2]]) -> Vec<[u32; 3]> {
+    let n = pts.len();
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for p in pts {
+        for k in 0..2 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    let m = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(f64::MIN_POSITIVE);
+    let (cx, cy) = ((lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0);
+    let mut all = pts.to_vec();
+    all.extend_from_slice(&[
+        [cx - 1000.0 * m, cy - 500.0 * m],
+        [cx + 1000.0 * m, cy - 500.0 * m],
+        [cx, cy + 1000.0 * m],
+    ]);
+    let mut tri = Triangulation {
+        pts: all,
+        tris: vec![[n as u32, n as u32 + 1, n as u32 + 2]],
+        nbr: vec![[NONE; 3]],
+    };
+    let mut last = 0;
+    for i in 0..n as u32 {
+        last = tri.insert(i, last);
+    }
+    tri.tris
+        .into_iter()
+        .filter(|t| t.iter().all(|&v| (v as usize) < n))
+        .collect()
+}

@@ -21,6 +21,8 @@
 //! | [`planar_delaunay`] | rectangle, Delaunay triangulation of random points | one loop |
 //! | [`cylinder`] | open cylinder of radius `ρ`, `z ∈ [0, h]` | two loops |
 //! | [`prism`] | open lateral surface of a regular `n`-gon prism | two loops |
+//! | [`irregular_sphere`] | sphere through random points (their convex hull) | none |
+//! | [`bipyramid`] | two cones on a regular `n`-gon (two vertices of valence `n`) | none |
 //!
 //! [`loop_subdivide`] refines any mesh by one step of Loop subdivision (the large benchmark
 //! meshes are the test bunny subdivided once and twice).
@@ -39,6 +41,7 @@
 
 mod delaunay;
 mod grid;
+mod irregular;
 mod jitter;
 mod loop_subdivision;
 mod sphere;
@@ -47,6 +50,7 @@ pub use delaunay::planar_delaunay;
 pub use grid::{
     cylinder, cylinder_with, planar_grid, planar_grid_with, prism, prism_with, torus, torus_with,
 };
+pub use irregular::{bipyramid, irregular_sphere};
 pub use jitter::Jitter;
 pub use loop_subdivision::loop_subdivide;
 pub use sphere::{
