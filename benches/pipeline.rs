@@ -4,11 +4,11 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use dg_core::Parallelism;
 use dg_geodesic::{GeodesicSource, exact_geodesic_distance};
 use dg_mesh::VertexId;
 use dg_mesh::generators::{Jitter, icosphere_with};
-use dg_mesh::polar::PolarCoordinates;
-use mesh_blend::{Execution, FaceCorners, Method, SurfaceEvaluator, regular_samples};
+use mesh_blend::{FaceCorners, Method, SurfaceEvaluator, regular_samples};
 
 fn pipeline(c: &mut Criterion) {
     let mut group = c.benchmark_group("pipeline");
@@ -18,18 +18,18 @@ fn pipeline(c: &mut Criterion) {
         let n = mesh.n_vertices();
         group.bench_function(format!("fit+geodesic+blend/icosphere/{n}"), |b| {
             b.iter(|| {
-                let polar = PolarCoordinates::compute(&mesh);
-                let corners = FaceCorners::from_polar(&mesh, &polar).expect("regular stars");
-                let fit = mesh_fit::fit_mesh(&mesh);
+                let fit = mesh_fit::fit_mesh(&mesh).expect("valid default options");
+                let corners = FaceCorners::from_patches(&mesh, fit.patches(), fit.polar())
+                    .expect("regular stars");
                 let d = exact_geodesic_distance(&mesh, &[GeodesicSource::Vertex(VertexId(0))])
                     .expect("source");
-                let field = fit.fit_field(&d);
+                let field = fit.fit_field(&d).expect("one value per vertex");
                 let eval =
-                    SurfaceEvaluator::try_new(&mesh, &corners, fit.quadrics(), Method::Smooth)
+                    SurfaceEvaluator::try_new(&mesh, &corners, fit.patches(), Method::Smooth)
                         .expect("inputs");
                 let points = regular_samples(&mesh, 2).expect("k");
                 black_box(
-                    eval.evaluate_batch(&points, &[&field], Execution::Parallel)
+                    eval.evaluate_batch(&points, &[&field], Parallelism::Rayon)
                         .expect("fields"),
                 )
             })

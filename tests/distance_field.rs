@@ -1,10 +1,11 @@
 //! The paper's field experiment on a sphere, end to end: exact polyhedral distances from
 //! dg-geodesic, fitted by mesh-fit, blended by mesh-blend, compared with the smooth sphere.
 
+use dg_core::Parallelism;
 use dg_core::{Real, Sphere, Vector3, to_f64};
 use dg_geodesic::{GeodesicSource, exact_geodesic_distance};
-use dg_mesh::{VertexId, generators, polar::PolarCoordinates};
-use mesh_blend::{Execution, FaceCorners, Method, SurfaceEvaluator, regular_samples};
+use dg_mesh::{VertexId, generators};
+use mesh_blend::{FaceCorners, Method, SurfaceEvaluator, regular_samples};
 
 /// Mean errors at regular samples away from the source and its antipode:
 /// `(|∇d − ∇d_exact|, |d − d_great_circle|, |Δd − cot d|)`, with the exact values of the smooth
@@ -14,15 +15,15 @@ fn distance_field_errors<T: Real>(level: u32, method: Method) -> (f64, f64, f64)
     let source = VertexId(0);
     let distances = exact_geodesic_distance(&mesh, &[GeodesicSource::Vertex(source)])
         .expect("source on the mesh");
-    let polar = PolarCoordinates::compute(&mesh);
-    let corners = FaceCorners::from_polar(&mesh, &polar).expect("regular stars");
-    let fit = mesh_fit::fit_mesh(&mesh);
-    let field = fit.fit_field(&distances);
-    let eval = SurfaceEvaluator::try_new(&mesh, &corners, fit.quadrics(), method)
+    let fit = mesh_fit::fit_mesh(&mesh).expect("valid default options");
+    let corners =
+        FaceCorners::from_patches(&mesh, fit.patches(), fit.polar()).expect("regular stars");
+    let field = fit.fit_field(&distances).expect("one value per vertex");
+    let eval = SurfaceEvaluator::try_new(&mesh, &corners, fit.patches(), method)
         .expect("consistent inputs");
     let points = regular_samples(&mesh, 2).expect("k ≥ 1");
     let results = eval
-        .evaluate_batch(&points, &[&field], Execution::Parallel)
+        .evaluate_batch(&points, &[&field], Parallelism::Rayon)
         .expect("one field per vertex");
     let sphere = Sphere::new(Vector3::<T>::zeros(), T::one());
     let s = mesh.position(source);

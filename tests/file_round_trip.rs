@@ -1,20 +1,18 @@
 //! A mesh written to disk and read back gives the same operators, bit for bit.
 
+use dg_core::Parallelism;
 use dg_core::Vector3;
 use dg_mesh::TriMesh;
 use dg_mesh::generators::{self, Jitter};
 use dg_mesh::io::{Precision, WriteOptions, read_mesh, write_mesh};
-use dg_mesh::polar::PolarCoordinates;
 use mesh_blend::{
-    Execution, FaceCorners, Method, PoissonOptions, PoissonTarget, SurfaceEvaluator,
-    poisson_disk_samples,
+    FaceCorners, Method, PoissonOptions, PoissonTarget, SurfaceEvaluator, poisson_disk_samples,
 };
 
 fn curvatures(mesh: &TriMesh<f64>) -> Vec<(f64, f64, Vector3<f64>)> {
-    let polar = PolarCoordinates::compute(mesh);
-    let corners = FaceCorners::from_polar(mesh, &polar).unwrap();
-    let fit = mesh_fit::fit_mesh(mesh);
-    let eval = SurfaceEvaluator::try_new(mesh, &corners, fit.quadrics(), Method::Smooth).unwrap();
+    let fit = mesh_fit::fit_mesh(mesh).expect("valid default options");
+    let corners = FaceCorners::from_patches(mesh, fit.patches(), fit.polar()).unwrap();
+    let eval = SurfaceEvaluator::try_new(mesh, &corners, fit.patches(), Method::Smooth).unwrap();
     let samples = poisson_disk_samples(
         mesh,
         &PoissonOptions {
@@ -24,7 +22,7 @@ fn curvatures(mesh: &TriMesh<f64>) -> Vec<(f64, f64, Vector3<f64>)> {
         },
     )
     .unwrap();
-    eval.geometry_batch(&samples.points, Execution::Sequential)
+    eval.geometry_batch(&samples.points, Parallelism::Sequential)
         .into_iter()
         .map(|g| {
             let g = g.unwrap();

@@ -17,8 +17,8 @@ use dg_geodesic::{GeodesicSolver, GeodesicSource};
 use dg_mesh::io::read_mesh;
 use dg_mesh::{FaceId, SurfacePoint, TriMesh, VertexId};
 use mesh_blend::{
-    Execution, FaceCorners, Method, PointEvaluation, PoissonOptions, PoissonTarget,
-    SurfaceEvaluator, poisson_disk_samples,
+    FaceCorners, Method, PointEvaluation, PoissonOptions, PoissonTarget, SurfaceEvaluator,
+    poisson_disk_samples,
 };
 use rayon::prelude::*;
 
@@ -111,8 +111,8 @@ struct Setup {
 
 impl Setup {
     fn new(mesh: TriMesh<f64>) -> Result<Self, Error> {
-        let fit = mesh_fit::fit_mesh(&mesh);
-        let corners = FaceCorners::from_polar(&mesh, fit.polar())?;
+        let fit = mesh_fit::fit_mesh(&mesh)?;
+        let corners = FaceCorners::from_patches(&mesh, fit.patches(), fit.polar())?;
         Ok(Self { mesh, corners, fit })
     }
     fn eval(
@@ -121,14 +121,18 @@ impl Setup {
         points: &[SurfacePoint<f64>],
         fields: &[&[f64]],
     ) -> Result<Vec<Option<PointEvaluation<f64>>>, Error> {
-        let e = SurfaceEvaluator::try_new(&self.mesh, &self.corners, self.fit.quadrics(), method)?;
-        let q: Vec<Vec<dg_core::QuadraticField<f64>>> =
-            fields.iter().map(|f| self.fit.fit_field(f)).collect();
-        let refs: Vec<&[dg_core::QuadraticField<f64>]> = q.iter().map(Vec::as_slice).collect();
-        Ok(e.evaluate_batch(points, &refs, Execution::Parallel)?
-            .into_iter()
-            .map(Result::ok)
-            .collect())
+        let e = SurfaceEvaluator::try_new(&self.mesh, &self.corners, self.fit.patches(), method)?;
+        let q: Vec<Vec<dg_core::PolynomialField<f64>>> = fields
+            .iter()
+            .map(|f| self.fit.fit_field(f).expect("one value per vertex"))
+            .collect();
+        let refs: Vec<&[dg_core::PolynomialField<f64>]> = q.iter().map(Vec::as_slice).collect();
+        Ok(
+            e.evaluate_batch(points, &refs, dg_core::Parallelism::Rayon)?
+                .into_iter()
+                .map(Result::ok)
+                .collect(),
+        )
     }
 }
 

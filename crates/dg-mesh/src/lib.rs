@@ -84,14 +84,14 @@ mod error;
 pub mod generators;
 mod halfedge;
 mod ids;
-mod intrinsic;
+pub mod intrinsic;
 pub mod io;
 mod mesh;
 pub mod polar;
 mod scratch;
-mod stencil;
+pub mod stencil;
 mod surface_point;
-mod tangent;
+pub mod tangent;
 mod topology;
 
 pub use csr::Csr;

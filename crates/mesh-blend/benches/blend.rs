@@ -1,14 +1,14 @@
 //! Criterion benchmarks of mesh-blend: full operator set per point (geometry + one field),
-//! sequential and parallel, both methods; sparse assembly and application.
+//! sequential and parallel, both methods; sparse assembly and application, with the default
+//! jet4 fit (degree-4 patches, 14 × 3-ring rows per corner in the fitting matrix).
 
 use std::hint::black_box;
 
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
-use dg_core::{QuadraticField, Vector3};
+use dg_core::{Parallelism, PolynomialField, Vector3};
 use dg_mesh::generators::{self, Jitter};
-use dg_mesh::polar::PolarCoordinates;
 use dg_mesh::{FaceId, SurfacePoint, TriMesh};
-use mesh_blend::{Execution, FaceCorners, Method, SparseEvaluation, SurfaceEvaluator};
+use mesh_blend::{FaceCorners, Method, SparseEvaluation, SurfaceEvaluator};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -16,23 +16,23 @@ struct Input {
     mesh: TriMesh<f64>,
     corners: FaceCorners<f64>,
     fit: mesh_fit::MeshFit<f64>,
-    field: Vec<QuadraticField<f64>>,
+    field: Vec<PolynomialField<f64>>,
     values: Vec<f64>,
     points: Vec<SurfacePoint<f64>>,
 }
 
 fn input(level: u32, n_points: usize) -> Input {
     let mesh = generators::icosphere_with::<f64>(level, 1.0, &Jitter::new(0.25, 1)).unwrap();
-    let polar = PolarCoordinates::compute(&mesh);
-    let corners = FaceCorners::from_polar(&mesh, &polar).unwrap();
-    let fit = mesh_fit::fit_mesh(&mesh);
+    // The default preset (jet4: degree-4 patches on the 3-ring stencil).
+    let fit = mesh_fit::fit_mesh(&mesh).unwrap();
+    let corners = FaceCorners::from_patches(&mesh, fit.patches(), fit.polar()).unwrap();
     let source = Vector3::new(0.0, 0.6, 0.8);
     let values: Vec<f64> = mesh
         .positions()
         .iter()
         .map(|p| p.cross(&source).norm().atan2(p.dot(&source)))
         .collect();
-    let field = fit.fit_field(&values);
+    let field = fit.fit_field(&values).unwrap();
     let mut rng = ChaCha8Rng::seed_from_u64(3);
     let points = (0..n_points)
         .map(|_| {
@@ -64,12 +64,12 @@ fn bench_evaluation(c: &mut Criterion) {
     group.throughput(Throughput::Elements(n as u64));
     for method in [Method::Smooth, Method::Linear] {
         let eval =
-            SurfaceEvaluator::try_new(&input.mesh, &input.corners, input.fit.quadrics(), method)
+            SurfaceEvaluator::try_new(&input.mesh, &input.corners, input.fit.patches(), method)
                 .unwrap();
         let tag = format!("{method:?}").to_lowercase();
         for (exec, name) in [
-            (Execution::Sequential, "sequential"),
-            (Execution::Parallel, "parallel"),
+            (Parallelism::Sequential, "sequential"),
+            (Parallelism::Rayon, "parallel"),
         ] {
             let mut out = Vec::new();
             group.bench_function(format!("full/{tag}/{name}/icosphere/{n}"), |b| {
@@ -81,7 +81,7 @@ fn bench_evaluation(c: &mut Criterion) {
             });
         }
         group.bench_function(format!("geometry/{tag}/parallel/icosphere/{n}"), |b| {
-            b.iter(|| black_box(eval.geometry_batch(&input.points, Execution::Parallel)))
+            b.iter(|| black_box(eval.geometry_batch(&input.points, Parallelism::Rayon)))
         });
     }
     // The same points in face order (as RS sampling produces them): better cache use.
@@ -90,13 +90,13 @@ fn bench_evaluation(c: &mut Criterion) {
     let eval = SurfaceEvaluator::try_new(
         &input.mesh,
         &input.corners,
-        input.fit.quadrics(),
+        input.fit.patches(),
         Method::Smooth,
     )
     .unwrap();
     for (exec, name) in [
-        (Execution::Sequential, "sequential"),
-        (Execution::Parallel, "parallel"),
+        (Parallelism::Sequential, "sequential"),
+        (Parallelism::Rayon, "parallel"),
     ] {
         let mut out = Vec::new();
         group.bench_function(
@@ -114,12 +114,12 @@ fn bench_evaluation(c: &mut Criterion) {
     let eval = SurfaceEvaluator::try_new(
         &input.mesh,
         &input.corners,
-        input.fit.quadrics(),
+        input.fit.patches(),
         Method::Smooth,
     )
     .unwrap();
     let frames: Vec<_> = eval
-        .frames(&input.points, Execution::Sequential)
+        .frames(&input.points, Parallelism::Sequential)
         .into_iter()
         .map(|f| f.unwrap())
         .collect();
@@ -143,7 +143,7 @@ fn bench_sparse(c: &mut Criterion) {
     let eval = SurfaceEvaluator::try_new(
         &input.mesh,
         &input.corners,
-        input.fit.quadrics(),
+        input.fit.patches(),
         Method::Smooth,
     )
     .unwrap();
@@ -151,9 +151,13 @@ fn bench_sparse(c: &mut Criterion) {
     group.sample_size(10);
     group.throughput(Throughput::Elements(n as u64));
     group.bench_function(format!("assemble/smooth/icosphere/{n}"), |b| {
-        b.iter(|| black_box(SparseEvaluation::assemble(&eval, &input.points, &m).unwrap()))
+        b.iter(|| {
+            black_box(
+                SparseEvaluation::assemble(&eval, &input.points, &m, Parallelism::Rayon).unwrap(),
+            )
+        })
     });
-    let sparse = SparseEvaluation::assemble(&eval, &input.points, &m).unwrap();
+    let sparse = SparseEvaluation::assemble(&eval, &input.points, &m, Parallelism::Rayon).unwrap();
     group.bench_function(format!("apply/smooth/icosphere/{n}"), |b| {
         b.iter_batched(
             || input.values.clone(),

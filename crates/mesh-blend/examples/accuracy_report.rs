@@ -1,59 +1,116 @@
-//! Accuracy report: errors of the blended operators against the linear baseline at random
-//! points of icospheres and tori (regular and jittered) of increasing resolution, with observed
-//! convergence orders. Writes `docs/ACCURACY.md` at the repository root.
+//! The measurements of `docs/ACCURACY.md`, our side: every preset of mesh-fit, blended
+//! (`smooth`) and as linear interpolation of the same vertex estimates (`linear`), at the
+//! vertices and at random points, for `K`, `H` and the gradient, world-space Hessian and
+//! Laplacian of a field, on icospheres, jittered ellipsoids, irregular spheres and jittered tori
+//! of increasing resolution. Relative rms errors against closed forms.
 //!
-//! Run: `cargo run --release -p mesh-blend --example accuracy_report`
-//! (pass an output path as the first argument to write elsewhere).
+//! Writes to `DIR` (default `target/accuracy`): `ours.csv` (one row per mesh, estimator, place
+//! and quantity), and per mesh the OBJ, the random points with the exact values at them and
+//! at the vertices, which `scripts/accuracy.py` reads to evaluate libigl (`principal_curvature`
+//! r2 / r5, cotan mean curvature and Laplacian) on the same points and to write the tables.
+//!
+//! Run: `cargo run --release -p mesh-blend --example accuracy_report [DIR]`, then
+//! `/work/peers-venv/bin/python scripts/accuracy.py [DIR]` (any Python with numpy and libigl).
+//!
+//! The same function, [`compare`], gives the "ours vs linear interpolation" comparison for any
+//! mesh and truth; `dg demo` and `docs/PAPER.md` can call it through this example's pattern.
 
 use std::fmt::Write as _;
+use std::fs;
+use std::path::{Path, PathBuf};
 
-use dg_core::{AmbientField, AnalyticSurface, LocalParametrization, Polynomial3, Torus, Vector3};
+use dg_core::{
+    AmbientField, AnalyticSurface, LocalParametrization, Matrix3, Parallelism, Polynomial3, Torus,
+    Vector3,
+};
 use dg_mesh::generators::{self, Jitter};
-use dg_mesh::polar::PolarCoordinates;
+use dg_mesh::io::{WriteOptions, write_mesh};
 use dg_mesh::{FaceId, SurfacePoint, TriMesh};
-use mesh_blend::{Execution, FaceCorners, Method, SurfaceEvaluator, piecewise_linear_gradient};
+use mesh_blend::{FaceCorners, Method, SurfaceEvaluator};
+use mesh_fit::{FitPreset, fit_mesh_with};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 const N_POINTS: usize = 4000;
 const SEED: u64 = 2024;
 
-/// The exact values of everything we measure at a point of the smooth surface.
+/// Exact values at a point of the smooth surface.
+#[derive(Clone, Copy)]
 struct Truth {
-    normal: Vector3<f64>,
     k: f64,
     h: f64,
-    /// Per field: exact gradient and Laplacian (None: point excluded for that field).
-    fields: Vec<Option<(Vector3<f64>, f64)>>,
+    gradient: Vector3<f64>,
+    hessian: Matrix3<f64>,
+    laplacian: f64,
 }
 
-/// Mean and max of absolute errors.
-#[derive(Default, Clone, Copy)]
-struct Stat {
-    sum: f64,
-    max: f64,
-    n: usize,
+/// The smooth surface a mesh samples: its normal, shape tensor and curvatures at the nearest
+/// point of a position.
+trait Surface: Sync {
+    /// `(nearest point, unit normal, K, H, world shape tensor W)` with `W = Σ k_i d_i d_iᵀ`.
+    fn at(&self, p: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>, f64, f64, Matrix3<f64>);
 }
 
-impl Stat {
-    fn add(&mut self, e: f64) {
-        self.sum += e;
-        self.max = self.max.max(e);
-        self.n += 1;
+/// Ellipsoid `x²/a² + y²/b² + z²/c² = 1` (sphere when equal); radial projection.
+struct Ellipsoid([f64; 3]);
+
+impl Surface for Ellipsoid {
+    fn at(&self, p: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>, f64, f64, Matrix3<f64>) {
+        let [a, b, c] = self.0;
+        let s = ((p.x / a).powi(2) + (p.y / b).powi(2) + (p.z / c).powi(2)).sqrt();
+        let q = p / s;
+        let g = Vector3::new(q.x / (a * a), q.y / (b * b), q.z / (c * c));
+        let n = g.normalize();
+        // Shape tensor: −∇n restricted to the tangent plane: (I − nnᵀ) diag(1/a²…) (I − nnᵀ) / |g|
+        // gives the positive curvatures of a convex surface with outward normal.
+        let proj = Matrix3::identity() - n * n.transpose();
+        let d = Matrix3::from_diagonal(&Vector3::new(1.0 / (a * a), 1.0 / (b * b), 1.0 / (c * c)));
+        let w = proj * d * proj / g.norm();
+        let eig = w.symmetric_eigen();
+        let mut ks: Vec<f64> = eig.eigenvalues.iter().copied().collect();
+        ks.sort_by(|x, y| y.abs().partial_cmp(&x.abs()).unwrap());
+        let (k1, k2) = (ks[0], ks[1]);
+        (q, n, k1 * k2, (k1 + k2) / 2.0, w)
     }
-    fn mean(&self) -> f64 {
-        self.sum / self.n.max(1) as f64
+}
+
+/// Torus R = 1, r = 0.4.
+struct TorusSurface(Torus<f64>);
+
+impl Surface for TorusSurface {
+    fn at(&self, p: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>, f64, f64, Matrix3<f64>) {
+        let uv = self.0.parameters_of(p);
+        let n = self.0.exact_normal(uv.x, uv.y);
+        let (k1, k2) = self.0.exact_principal_curvatures(uv.x, uv.y);
+        let jet = self.0.jet(uv.x, uv.y);
+        // Principal directions of a torus: along the parallel (x_s) and the meridian (x_t).
+        let (d_par, d_mer) = (jet.x_s.normalize(), jet.x_t.normalize());
+        // Meridian curvature is 1/r (k1), the parallel one is k2.
+        let w = d_mer * d_mer.transpose() * k1 + d_par * d_par.transpose() * k2;
+        (jet.x, n, k1 * k2, (k1 + k2) / 2.0, w)
     }
 }
 
-/// Quantities: K, H, normal, then (gradient, Laplacian) per field, then the per-face gradient
-/// of the piecewise-linear interpolant per field (baseline only).
-struct Row {
-    n_vertices: usize,
-    h: f64,
-    ours: Vec<Stat>,
-    linear: Vec<Stat>,
-    face_gradient: Vec<Stat>,
+/// The test field `F = x y + z²/2 + x` restricted to the surface.
+fn field() -> Polynomial3<f64> {
+    Polynomial3::new(vec![(1.0, [1, 1, 0]), (0.5, [0, 0, 2]), (1.0, [1, 0, 0])])
+}
+
+fn truth(surface: &dyn Surface, p: &Vector3<f64>) -> Truth {
+    let (q, n, k, h, w) = surface.at(p);
+    let f = field();
+    let (g, hess) = (f.gradient(&q), f.hessian(&q));
+    let proj = Matrix3::identity() - n * n.transpose();
+    // Hess f = Π ∇²F Π − (∇F·n) W (W with positive curvatures for an outward normal), and
+    // Δf = tr Hess f.
+    let hessian = proj * hess * proj - w * g.dot(&n);
+    Truth {
+        k,
+        h,
+        gradient: proj * g,
+        hessian,
+        laplacian: hessian.trace(),
+    }
 }
 
 fn random_points(mesh: &TriMesh<f64>, n: usize, seed: u64) -> Vec<SurfacePoint<f64>> {
@@ -72,241 +129,203 @@ fn random_points(mesh: &TriMesh<f64>, n: usize, seed: u64) -> Vec<SurfacePoint<f
         .collect()
 }
 
-/// Evaluates both methods on `mesh` with vertex values of every field, and compares with
-/// `truth(position)` (the exact quantities at the nearest point of the smooth surface).
-fn measure(
+/// Relative rms error `sqrt(Σ|e|² / Σ|t|²)` accumulators for K, H, ∇f, Hess f, Δf.
+#[derive(Default, Clone, Copy)]
+struct Errors {
+    err: [f64; 5],
+    scale: [f64; 5],
+    failed: usize,
+}
+
+impl Errors {
+    fn add(&mut self, k: f64, h: f64, g: &Vector3<f64>, hs: &Matrix3<f64>, l: f64, t: &Truth) {
+        let e = [
+            (k - t.k).powi(2),
+            (h - t.h).powi(2),
+            (g - t.gradient).norm_squared(),
+            (hs - t.hessian).norm_squared(),
+            (l - t.laplacian).powi(2),
+        ];
+        let s = [
+            t.k * t.k,
+            t.h * t.h,
+            t.gradient.norm_squared(),
+            t.hessian.norm_squared(),
+            t.laplacian * t.laplacian,
+        ];
+        for q in 0..5 {
+            self.err[q] += e[q];
+            self.scale[q] += s[q];
+        }
+    }
+    fn relative(&self) -> [f64; 5] {
+        std::array::from_fn(|q| (self.err[q] / self.scale[q].max(f64::MIN_POSITIVE)).sqrt())
+    }
+}
+
+/// Ours on one mesh: per preset, the vertex estimates and both methods at the points.
+/// Returns `(preset, place, errors, fallbacks)`.
+fn compare(
     mesh: &TriMesh<f64>,
-    values: &[Vec<f64>],
-    truth: &dyn Fn(&Vector3<f64>) -> Truth,
-) -> Row {
-    let polar = PolarCoordinates::compute(mesh);
-    let corners = FaceCorners::from_polar(mesh, &polar).expect("polar of this mesh");
-    let fit = mesh_fit::fit_mesh(mesh);
-    let fields: Vec<_> = values.iter().map(|v| fit.fit_field(v)).collect();
-    let refs: Vec<&[_]> = fields.iter().map(|f| f.as_slice()).collect();
-    let points = random_points(mesh, N_POINTS, SEED);
-    let nq = 3 + 2 * values.len();
-    let mut row = Row {
-        n_vertices: mesh.n_vertices(),
-        h: mesh.mean_edge_length(),
-        ours: vec![Stat::default(); nq],
-        linear: vec![Stat::default(); nq],
-        face_gradient: vec![Stat::default(); values.len()],
-    };
-    for method in [Method::Smooth, Method::Linear] {
-        let eval =
-            SurfaceEvaluator::try_new(mesh, &corners, fit.quadrics(), method).expect("inputs");
-        let results = eval
-            .evaluate_batch(&points, &refs, Execution::Parallel)
-            .expect("fields");
-        let stats = if method == Method::Smooth {
-            &mut row.ours
-        } else {
-            &mut row.linear
-        };
-        for (p, r) in points.iter().zip(results) {
-            let Ok(r) = r else { continue };
-            let t = truth(&r.geometry.position);
-            stats[0].add((r.geometry.curvature.gaussian - t.k).abs());
-            stats[1].add((r.geometry.curvature.mean - t.h).abs());
-            stats[2].add((r.geometry.normal - t.normal).norm());
-            for (q, exact) in t.fields.iter().enumerate() {
-                if let Some((g, lap)) = exact {
-                    stats[3 + 2 * q].add((r.fields[q].gradient - g).norm());
-                    stats[4 + 2 * q].add((r.fields[q].laplacian - lap).abs());
-                    if method == Method::Linear {
-                        let fg = piecewise_linear_gradient(mesh, p.face, &values[q]).expect("face");
-                        row.face_gradient[q].add((fg - g).norm());
-                    }
-                }
+    surface: &dyn Surface,
+    points: &[SurfacePoint<f64>],
+) -> Vec<(FitPreset, &'static str, Errors, usize)> {
+    let f = field();
+    let values: Vec<f64> = mesh.positions().iter().map(|p| f.value(p)).collect();
+    let mut out = Vec::new();
+    for preset in FitPreset::ALL {
+        let fit = fit_mesh_with(mesh, &preset.options()).expect("valid preset");
+        let fallbacks = fit.summary().n_fallback;
+        let fields = fit.fit_field(&values).expect("one value per vertex");
+        // At the vertices.
+        let curv = fit.vertex_curvatures();
+        let ops = fit
+            .vertex_field_operators(&values)
+            .expect("one value per vertex");
+        let mut at_vertices = Errors::default();
+        for (i, p) in mesh.positions().iter().enumerate() {
+            match &ops[i] {
+                Ok(o) if !curv.gaussian[i].is_nan() => at_vertices.add(
+                    curv.gaussian[i],
+                    curv.mean[i],
+                    &o.gradient,
+                    &o.tangent_hessian,
+                    o.laplacian,
+                    &truth(surface, p),
+                ),
+                _ => at_vertices.failed += 1,
             }
         }
+        out.push((preset, "vertices", at_vertices, fallbacks));
+        let corners =
+            FaceCorners::from_patches(mesh, fit.patches(), fit.polar()).expect("fit domains");
+        for (method, place) in [(Method::Smooth, "smooth"), (Method::Linear, "linear")] {
+            let eval = SurfaceEvaluator::try_new(mesh, &corners, fit.patches(), method)
+                .expect("consistent inputs");
+            let results = eval
+                .evaluate_batch(points, &[&fields], Parallelism::Rayon)
+                .expect("one field per vertex");
+            let mut e = Errors::default();
+            for r in results {
+                match r {
+                    Ok(r) => {
+                        let o = &r.fields[0];
+                        let c = &r.geometry.curvature;
+                        let t = truth(surface, &r.geometry.position);
+                        e.add(
+                            c.gaussian,
+                            c.mean,
+                            &o.gradient,
+                            &o.tangent_hessian,
+                            o.laplacian,
+                            &t,
+                        );
+                    }
+                    Err(_) => e.failed += 1,
+                }
+            }
+            out.push((preset, place, e, fallbacks));
+        }
     }
-    row
+    out
 }
 
-fn order(a: &Row, b: &Row, qa: f64, qb: f64) -> f64 {
-    (qa / qb).ln() / (a.h / b.h).ln()
-}
-
-fn table(out: &mut String, title: &str, rows: &[(String, Row)], q: usize, face: Option<usize>) {
-    let _ = writeln!(out, "\n#### {title}\n");
-    let mut header =
-        "| mesh | V | h | ours mean | ours max | linear mean | linear max |".to_string();
-    let mut rule = "|---|---:|---:|---:|---:|---:|---:|".to_string();
-    if face.is_some() {
-        header += " per-face mean | per-face max |";
-        rule += "---:|---:|";
-    }
-    header += " order ours | order linear |";
-    rule += "---:|---:|";
-    let _ = writeln!(out, "{header}\n{rule}");
-    for (k, (name, r)) in rows.iter().enumerate() {
-        let (o, l) = (r.ours[q], r.linear[q]);
-        let mut line = format!(
-            "| {name} | {} | {:.4} | {:.3e} | {:.3e} | {:.3e} | {:.3e} |",
-            r.n_vertices,
-            r.h,
-            o.mean(),
-            o.max,
-            l.mean(),
-            l.max
+/// Writes the mesh, the points (face, weights, exact values at the linear point's projection)
+/// and the exact values at the vertices, for the libigl side.
+fn export(
+    dir: &Path,
+    name: &str,
+    mesh: &TriMesh<f64>,
+    surface: &dyn Surface,
+    points: &[SurfacePoint<f64>],
+) {
+    write_mesh(dir.join(format!("{name}.obj")), mesh, &WriteOptions::new()).expect("write mesh");
+    let row = |t: &Truth| {
+        format!(
+            "{},{},{},{},{},{}",
+            t.k, t.h, t.gradient.x, t.gradient.y, t.gradient.z, t.laplacian
+        )
+    };
+    let mut s = String::from("face,b0,b1,b2,K,H,gx,gy,gz,lap\n");
+    for p in points {
+        let x = p.position(mesh);
+        let _ = writeln!(
+            s,
+            "{},{},{},{},{}",
+            p.face.0,
+            p.bary[0],
+            p.bary[1],
+            p.bary[2],
+            row(&truth(surface, &x))
         );
-        if let Some(f) = face {
-            let s = r.face_gradient[f];
-            line += &format!(" {:.3e} | {:.3e} |", s.mean(), s.max);
-        }
-        if k > 0 && rows[k - 1].0.split(' ').next() == name.split(' ').next() {
-            let p = &rows[k - 1].1;
-            line += &format!(
-                " {:.2} | {:.2} |",
-                order(p, r, p.ours[q].mean(), o.mean()),
-                order(p, r, p.linear[q].mean(), l.mean())
-            );
-        } else {
-            line += " – | – |";
-        }
-        let _ = writeln!(out, "{line}");
     }
-}
-
-fn sphere_section(out: &mut String) {
-    let source = Vector3::new(0.3, -0.5, 0.8).normalize();
-    let (y3, _) = Polynomial3::<f64>::harmonic_re_im(3);
-    let truth = |x: &Vector3<f64>| {
-        let n = x.normalize();
-        // Distance field d = acos(n·s): ∇d = −(s − (s·n) n)/|…|, Δd = cot d.
-        let angle = n.cross(&source).norm().atan2(n.dot(&source));
-        let dist = if (0.35..=std::f64::consts::PI - 0.35).contains(&angle) {
-            let t = source - n * source.dot(&n);
-            Some((-t.normalize(), angle.cos() / angle.sin()))
-        } else {
-            None
-        };
-        // Degree-3 harmonic on the unit sphere: ∇Y = ∇P − (∇P·n) n at the sphere point,
-        // ΔY = −12 Y.
-        let g = y3.gradient(&n);
-        let harmonic = Some((g - n * g.dot(&n), -12.0 * y3.value(&n)));
-        Truth {
-            normal: n,
-            k: 1.0,
-            h: 1.0,
-            fields: vec![dist, harmonic],
-        }
-    };
-    let mut rows = Vec::new();
-    for (tag, jitter) in [("regular", 0.0), ("jittered", 0.25)] {
-        for level in 2..=5 {
-            let mesh = generators::icosphere_with::<f64>(level, 1.0, &Jitter::new(jitter, 11))
-                .expect("mesh");
-            let values = vec![
-                mesh.positions()
-                    .iter()
-                    .map(|p| p.cross(&source).norm().atan2(p.dot(&source)))
-                    .collect(),
-                mesh.positions().iter().map(|p| y3.value(p)).collect(),
-            ];
-            let row = measure(&mesh, &values, &truth);
-            eprintln!("icosphere {tag} L{level} done");
-            rows.push((format!("icosphere-{tag} L{level}"), row));
-        }
+    fs::write(dir.join(format!("{name}.points.csv")), s).expect("write points");
+    let mut s = String::from("K,H,gx,gy,gz,lap,f\n");
+    let f = field();
+    for p in mesh.positions() {
+        let _ = writeln!(s, "{},{}", row(&truth(surface, p)), f.value(p));
     }
-    let _ = writeln!(out, "\n## Unit icosphere\n");
-    let _ = writeln!(
-        out,
-        "Fields: the exact geodesic distance `d` from `s = (0.3, −0.5, 0.8)/|·|` (points with \
-         `d ∈ [0.35, π − 0.35]` only; exact `|∇d| = 1`, `Δd = cot d`) and the degree-3 harmonic \
-         `Y = Re (x + iy)³` (`ΔY = −12 Y`). Jittered meshes: tangent jitter 0.25 edge lengths, seed 11. \
-         Note on the normal: on a sphere the normalised interpolated vertex normals of the linear \
-         baseline point exactly along `p̄` (the vertices are on the sphere and their normals are \
-         radial up to the fit error), so the linear normal there measures only the vertex-normal \
-         error; the torus tables are the informative comparison."
-    );
-    table(out, "Gaussian curvature K (exact 1)", &rows, 0, None);
-    table(out, "Mean curvature H (exact 1)", &rows, 1, None);
-    table(out, "Normal, |n − n_exact|", &rows, 2, None);
-    table(
-        out,
-        "Gradient of the distance, |∇d − ∇d_exact|",
-        &rows,
-        3,
-        Some(0),
-    );
-    table(
-        out,
-        "Laplacian of the distance, |Δd − cot d|",
-        &rows,
-        4,
-        None,
-    );
-    table(out, "Gradient of Y, |∇Y − ∇Y_exact|", &rows, 5, Some(1));
-    table(out, "Laplacian of Y, |ΔY + 12 Y|", &rows, 6, None);
-}
-
-fn torus_section(out: &mut String) {
-    let torus = Torus::new(Vector3::zeros(), 1.0, 0.4);
-    let truth = |x: &Vector3<f64>| {
-        let uv = torus.parameters_of(x);
-        let n = torus.exact_normal(uv.x, uv.y);
-        let h = torus.exact_mean_curvature(uv.x, uv.y);
-        // f = z: ∇z = e_z − n_z n, Δz = −2 H n_z (Δx = −2 H n).
-        let g = Vector3::z() - n * n.z;
-        let _ = torus.point(uv.x, uv.y);
-        Truth {
-            normal: n,
-            k: torus.exact_gaussian_curvature(uv.x, uv.y),
-            h,
-            fields: vec![Some((g, -2.0 * h * n.z))],
-        }
-    };
-    let mut rows = Vec::new();
-    for (tag, jitter) in [("regular", 0.0), ("jittered", 0.3)] {
-        for (nu, nv) in [(20, 8), (40, 16), (80, 32), (160, 64)] {
-            let mesh = generators::torus_with::<f64>(1.0, 0.4, nu, nv, &Jitter::new(jitter, 13))
-                .expect("mesh");
-            let values = vec![mesh.positions().iter().map(|p| p.z).collect()];
-            let row = measure(&mesh, &values, &truth);
-            eprintln!("torus {tag} {nu}x{nv} done");
-            rows.push((format!("torus-{tag} {nu}x{nv}"), row));
-        }
-    }
-    let _ = writeln!(out, "\n## Torus R = 1, r = 0.4\n");
-    let _ = writeln!(
-        out,
-        "Exact values at the nearest point of the torus (`Torus::parameters_of`). Field `f = z` \
-         (`∇z = e_z − n_z n`, `Δz = −2 H n_z`). Jittered meshes: (u, v) jitter 0.3 cells, seed 13."
-    );
-    table(out, "Gaussian curvature K", &rows, 0, None);
-    table(out, "Mean curvature H", &rows, 1, None);
-    table(out, "Normal, |n − n_exact|", &rows, 2, None);
-    table(out, "Gradient of z", &rows, 3, Some(0));
-    table(out, "Laplacian of z", &rows, 4, None);
+    fs::write(dir.join(format!("{name}.vertices.csv")), s).expect("write vertices");
 }
 
 fn main() {
-    let path = std::env::args().nth(1).unwrap_or_else(|| {
-        concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/ACCURACY.md").to_string()
-    });
-    let mut out = String::new();
-    let _ = writeln!(out, "# Accuracy of the blended operators (mesh-blend)\n");
-    let _ = writeln!(
-        out,
-        "Generated by `cargo run --release -p mesh-blend --example accuracy_report` (deterministic: \
-         fixed seeds). {N_POINTS} random points per mesh (uniform in a random face, seed {SEED}), the \
-         same points for both methods. **ours** = blended quadrics (paper §4.2, METHOD.md step 2); \
-         **linear** = vertex estimates from the same quadrics interpolated with barycentric weights \
-         (vectors rotated into the face plane); **per-face** = gradient of the piecewise-linear \
-         interpolant. Vertex quadrics and field fits: `mesh_fit::fit_mesh` with default options. \
-         Errors are absolute, against the exact value at the nearest point of the smooth surface to \
-         the evaluated position (the blended point for ours, the point on the mesh for linear). \
-         `h` = mean edge length; order = log(mean error ratio)/log(h ratio) between consecutive rows. \
-         f64 throughout."
+    let dir = PathBuf::from(
+        std::env::args()
+            .nth(1)
+            .unwrap_or_else(|| "target/accuracy".into()),
     );
-    sphere_section(&mut out);
-    torus_section(&mut out);
-    if let Some(dir) = std::path::Path::new(&path).parent() {
-        let _ = std::fs::create_dir_all(dir);
+    fs::create_dir_all(&dir).expect("output directory");
+    let unit = Ellipsoid([1.0, 1.0, 1.0]);
+    let ellipsoid = Ellipsoid([1.2, 1.0, 0.8]);
+    let torus = TorusSurface(Torus::new(Vector3::zeros(), 1.0, 0.4));
+    let mut meshes: Vec<(String, TriMesh<f64>, &dyn Surface)> = Vec::new();
+    for level in 3..=5 {
+        meshes.push((
+            format!("icosphere_L{level}"),
+            generators::icosphere(level, 1.0).expect("level"),
+            &unit,
+        ));
     }
-    std::fs::write(&path, out).expect("write the report");
-    eprintln!("wrote {path}");
+    for level in 3..=5 {
+        let m = generators::ellipsoid_with([1.2, 1.0, 0.8], level, &Jitter::new(0.3, 5))
+            .expect("level");
+        meshes.push((format!("ellipsoid_jit_L{level}"), m, &ellipsoid));
+    }
+    for n in [2900, 11600] {
+        meshes.push((
+            format!("sphere_irregular_{n}"),
+            generators::irregular_sphere(n, 1, 1.0).expect("n"),
+            &unit,
+        ));
+    }
+    for (nu, nv) in [(40, 16), (80, 32), (160, 64)] {
+        let name = format!("torus_jit_{nu}x{nv}");
+        let (p, f) = dg_testdata::read_obj(&format!("meshes/{name}.obj"));
+        let m = TriMesh::try_new(p.into_iter().map(Vector3::from).collect(), f).expect("test mesh");
+        meshes.push((name, m, &torus));
+    }
+    let mut csv = String::from(
+        "mesh,vertices,h,preset,place,K,H,gradient,hessian,laplacian,failed,fallbacks\n",
+    );
+    for (name, mesh, surface) in &meshes {
+        let points = random_points(mesh, N_POINTS, SEED);
+        export(&dir, name, mesh, *surface, &points);
+        for (preset, place, e, fallbacks) in compare(mesh, *surface, &points) {
+            let r = e.relative();
+            let _ = writeln!(
+                csv,
+                "{name},{},{},{preset},{place},{},{},{},{},{},{},{fallbacks}",
+                mesh.n_vertices(),
+                mesh.mean_edge_length(),
+                r[0],
+                r[1],
+                r[2],
+                r[3],
+                r[4],
+                e.failed
+            );
+        }
+        eprintln!("{name} done");
+    }
+    fs::write(dir.join("ours.csv"), csv).expect("write ours.csv");
 }

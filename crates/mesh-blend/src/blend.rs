@@ -1,50 +1,85 @@
-//! The paper's blending (§4.2, METHOD.md step 2): T0/T1 reparametrization of the three corner
-//! quadrics to the triangle frame, composition in closed form, barycentric blend.
+//! The paper's blending (§4.2, `docs/METHOD.md` step 2) for any vertex patch: T0/T1
+//! reparametrization of the three corner patches to the triangle frame and the barycentric
+//! blend of their 2-jets at the mapped points.
+//!
+//! The blended patch at `p̄` is `x_p(s, t) = Σ_c b_c x_c(T_c(s, t))` with the weights frozen at
+//! `p̄`; every operator needs only its 2-jet at the origin, which is
+//! `Σ_c b_c · jet_c(p̃_c)` reparametrized by the linear part `A_c` of `T_c` (the chain rule for
+//! an affine map). So nothing here depends on the kind or degree of the vertex patches.
 
 use dg_core::{
-    AffineMap2, FieldJet, FieldOperators, JetGeometry, LocalField, LocalParametrization, Matrix2,
-    QuadraticField, Quadric, Real, Vector2, Vector3, epsilon, lit,
+    AffineMap2, FieldJet, FieldOperators, HeightPatch, JetGeometry, LocalField,
+    LocalParametrization, MAX_MONOMIALS, Matrix2, MonomialBasis, Patch, Quadric, Real, SurfaceJet,
+    Vector2, Vector3, epsilon, lit,
 };
 use dg_mesh::{FaceId, VertexId};
 
 use crate::BlendError;
 use crate::frame::{MetricTensor, PointGeometry, TriangleFrame};
 
-/// The jet of a quadratic's coefficients at the origin `(0, 0)`.
-pub(crate) fn field_jet_at_origin<T: Real>(c: &[T; 6]) -> FieldJet<T> {
-    let two = T::one() + T::one();
-    FieldJet {
-        f: c[0],
-        f_s: c[1],
-        f_t: c[2],
-        f_ss: c[3] * two,
-        f_st: c[4],
-        f_tt: c[5] * two,
+/// A vertex patch the blend can use: a local parametrization whose fields (fitted in the same
+/// domain) are polynomials in a known [`MonomialBasis`]. The basis is needed only to turn the
+/// field outputs into sparse operators ([`SparseEvaluation`](crate::SparseEvaluation)).
+pub trait VertexPatch<T: Real>: LocalParametrization<T> + Sync {
+    /// The monomial basis of the scalar fields fitted in this patch's domain.
+    fn field_basis(&self) -> MonomialBasis<T>;
+}
+
+impl<T: Real> VertexPatch<T> for Patch<T> {
+    fn field_basis(&self) -> MonomialBasis<T> {
+        Patch::field_basis(self)
     }
 }
 
-/// The jets of the six basis monomials `1, s, t, s², st, t²` at the origin.
-pub(crate) fn basis_jets<T: Real>() -> [FieldJet<T>; 6] {
+impl<T: Real> VertexPatch<T> for Quadric<T> {
+    fn field_basis(&self) -> MonomialBasis<T> {
+        MonomialBasis::quadratic()
+    }
+}
+
+impl<T: Real> VertexPatch<T> for HeightPatch<T> {
+    fn field_basis(&self) -> MonomialBasis<T> {
+        self.basis
+    }
+}
+
+/// The field jets of the basis monomials (and of the constant) at `(s, t)`:
+/// `jets[0]` is the constant 1, `jets[1 + k]` the monomial `k`.
+pub(crate) fn basis_field_jets<T: Real>(
+    basis: &MonomialBasis<T>,
+    s: T,
+    t: T,
+) -> [FieldJet<T>; MAX_MONOMIALS + 1] {
+    let raw = basis.jets(s, t);
     std::array::from_fn(|k| {
-        let mut c = [T::zero(); 6];
-        c[k] = T::one();
-        field_jet_at_origin(&c)
+        if k == 0 {
+            FieldJet::constant(T::one())
+        } else {
+            let [f, f_s, f_t, f_ss, f_st, f_tt] = raw[k - 1];
+            FieldJet {
+                f,
+                f_s,
+                f_t,
+                f_ss,
+                f_st,
+                f_tt,
+            }
+        }
     })
 }
 
 /// The affine map `T_c = T0 ∘ T1` of one corner: `(s, t) ↦ p̃ + [e0 e1] R(−θ) (s, t)`.
 ///
-/// `p̃` is the image of the point in the corner's domain, `dir` the domain direction that `e0'`
-/// is the image of (`p̃` itself, or the next edge at the vertex), `(cos θ, sin θ)` the signed angle
-/// from the triangle s-axis to the matching 3D direction. `e0' = J dir / |J dir|`,
-/// `e1' = n × e0'`, `e_k = J⁺ e_k'` (not normalised). `None` if the quadric is degenerate there.
+/// `jet` is the corner patch's jet at `p̃`, `dir` the domain direction that `e0'` is the image of
+/// (`p̃` itself, or the next edge at the vertex), `(cos θ, sin θ)` the signed angle from the
+/// triangle s-axis to the matching 3D direction. `e0' = J dir / |J dir|`, `e1' = n × e0'`,
+/// `e_k = J⁺ e_k'` (not normalised). `None` if the patch is degenerate there.
 pub(crate) fn corner_map<T: Real>(
-    quadric: &Quadric<T>,
+    jet: &SurfaceJet<T>,
     p_tilde: Vector2<T>,
     dir: Vector2<T>,
     (cos, sin): (T, T),
 ) -> Option<AffineMap2<T>> {
-    let jet = quadric.jet(p_tilde.x, p_tilde.y);
     let (xs, xt) = (jet.x_s, jet.x_t);
     // G = [[E, F], [F, G]], det G = |x_s × x_t|²; regular when |x_s × x_t| > 16 ε |x_s| |x_t|
     // (the test of `JetGeometry::try_new`, squared).
@@ -75,8 +110,70 @@ pub(crate) fn corner_map<T: Real>(
     Some(AffineMap2::new(p_tilde, linear))
 }
 
+/// `Σ_c w_c · jets[c]` for surface jets.
+fn blend_surface_jets<T: Real>(w: [T; 3], jets: [SurfaceJet<T>; 3]) -> SurfaceJet<T> {
+    let mix = |f: fn(&SurfaceJet<T>) -> Vector3<T>| {
+        f(&jets[0]) * w[0] + f(&jets[1]) * w[1] + f(&jets[2]) * w[2]
+    };
+    SurfaceJet {
+        x: mix(|j| j.x),
+        x_s: mix(|j| j.x_s),
+        x_t: mix(|j| j.x_t),
+        x_ss: mix(|j| j.x_ss),
+        x_st: mix(|j| j.x_st),
+        x_tt: mix(|j| j.x_tt),
+    }
+}
+
+/// `Σ_c w_c · jets[c]` for field jets.
+fn blend_field_jets<T: Real>(w: [T; 3], jets: [FieldJet<T>; 3]) -> FieldJet<T> {
+    let mix =
+        |f: fn(&FieldJet<T>) -> T| f(&jets[0]) * w[0] + f(&jets[1]) * w[1] + f(&jets[2]) * w[2];
+    FieldJet {
+        f: mix(|j| j.f),
+        f_s: mix(|j| j.f_s),
+        f_t: mix(|j| j.f_t),
+        f_ss: mix(|j| j.f_ss),
+        f_st: mix(|j| j.f_st),
+        f_tt: mix(|j| j.f_tt),
+    }
+}
+
+/// The outputs (value, ∇f_x, ∇f_y, ∇f_z, Δf) of a field as linear functionals of its jet
+/// `(f, f_s, f_t, f_ss, f_st, f_tt)` at a point of `g`: `∇f = J G⁻¹ (f_s, f_t)`,
+/// `Δf = g^ab f_ab − (g^ab Γᶜ_ab) f_c` (the formulas of dg-core, expanded once per point).
+pub(crate) fn output_functionals<T: Real>(g: &JetGeometry<T>) -> [[T; 6]; 5] {
+    let gi = g.inverse_metric();
+    let jet = g.jet();
+    let gamma = g.christoffel().gamma;
+    let two = T::one() + T::one();
+    // P = J G⁻¹: the gradient is P (f_s, f_t).
+    let p0 = jet.x_s * gi[(0, 0)] + jet.x_t * gi[(1, 0)];
+    let p1 = jet.x_s * gi[(0, 1)] + jet.x_t * gi[(1, 1)];
+    let trace = |c: usize| {
+        gi[(0, 0)] * gamma[c][0][0]
+            + two * gi[(0, 1)] * gamma[c][0][1]
+            + gi[(1, 1)] * gamma[c][1][1]
+    };
+    let z = T::zero();
+    [
+        [T::one(), z, z, z, z, z],
+        [z, p0.x, p1.x, z, z, z],
+        [z, p0.y, p1.y, z, z, z],
+        [z, p0.z, p1.z, z, z, z],
+        [
+            z,
+            -trace(0),
+            -trace(1),
+            gi[(0, 0)],
+            two * gi[(0, 1)],
+            gi[(1, 1)],
+        ],
+    ]
+}
+
 /// The blended patch at one surface point, with everything that does not depend on a field:
-/// the three corner maps `T_c`, the blended geometry quadric and its first-order geometry.
+/// the three corner maps `T_c` and the blended 2-jet with its first-order geometry.
 ///
 /// Built once per point by [`SurfaceEvaluator::frame`](crate::SurfaceEvaluator::frame); then
 /// [`geometry`](Self::geometry) and any number of [`field`](Self::field) evaluations reuse it.
@@ -87,26 +184,33 @@ pub struct BlendedPoint<T: Real> {
     pub(crate) bary: [T; 3],
     pub(crate) frame: TriangleFrame<T>,
     pub(crate) maps: [AffineMap2<T>; 3],
-    pub(crate) patch: Quadric<T>,
+    pub(crate) bases: [MonomialBasis<T>; 3],
     pub(crate) geometry: JetGeometry<T>,
 }
 
 impl<T: Real> BlendedPoint<T> {
     /// Builds the blended patch at the point with weights `bary` of `face`.
     ///
-    /// `p_tilde[c]` are the images of the point in the corner domains, `edge_dir[c]` the domain
-    /// coordinate of the next corner (used when `p̃_c = 0`), `offsets[c][m] = v_m − v_c`.
-    pub(crate) fn build(
+    /// `corner_coords[c][m]` is the domain coordinate of face vertex `m` in the domain of
+    /// corner `c`, `positions` the face's vertex positions.
+    pub(crate) fn build<P: VertexPatch<T>>(
         face: FaceId,
         vertices: [VertexId; 3],
         bary: [T; 3],
         frame: TriangleFrame<T>,
         corner_coords: &[[Vector2<T>; 3]; 3],
         positions: [Vector3<T>; 3],
-        quadrics: [&Quadric<T>; 3],
+        patches: [&P; 3],
     ) -> Result<Self, BlendError> {
         let mut maps = [AffineMap2::identity(); 3];
-        let mut composed = [Quadric::zero(); 3];
+        let mut jets = [SurfaceJet {
+            x: Vector3::zeros(),
+            x_s: Vector3::zeros(),
+            x_t: Vector3::zeros(),
+            x_ss: Vector3::zeros(),
+            x_st: Vector3::zeros(),
+            x_tt: Vector3::zeros(),
+        }; 3];
         for c in 0..3 {
             let (j, k) = ((c + 1) % 3, (c + 2) % 3);
             let u = &corner_coords[c];
@@ -127,11 +231,12 @@ impl<T: Real> BlendedPoint<T> {
             let angle = frame
                 .signed_angle_cos_sin(&d3)
                 .ok_or_else(|| corner_error.clone())?;
-            maps[c] = corner_map(quadrics[c], p_tilde, dir, angle).ok_or(corner_error)?;
-            composed[c] = quadrics[c].compose_affine(&maps[c]);
+            let jet = patches[c].jet(p_tilde.x, p_tilde.y);
+            maps[c] = corner_map(&jet, p_tilde, dir, angle).ok_or(corner_error)?;
+            jets[c] = jet.reparametrize(&maps[c].linear);
         }
-        let patch = Quadric::blend3(bary, [&composed[0], &composed[1], &composed[2]]);
-        let geometry = JetGeometry::try_new(&patch.jet(T::zero(), T::zero()))
+        let blended = blend_surface_jets(bary, jets);
+        let geometry = JetGeometry::try_new(&blended)
             .map_err(|source| BlendError::DegeneratePatch { face, source })?;
         Ok(Self {
             face,
@@ -139,7 +244,7 @@ impl<T: Real> BlendedPoint<T> {
             bary,
             frame,
             maps,
-            patch,
+            bases: patches.map(|p| p.field_basis()),
             geometry,
         })
     }
@@ -164,10 +269,10 @@ impl<T: Real> BlendedPoint<T> {
         &self.maps
     }
 
-    /// The blended geometry patch `x_p(s, t) = Σ_c b_c x_c(T_c(s, t))` over the triangle frame,
-    /// origin at `p̄`.
-    pub fn patch(&self) -> &Quadric<T> {
-        &self.patch
+    /// The 2-jet at the origin of the blended patch `x_p(s, t) = Σ_c b_c x_c(T_c(s, t))` over
+    /// the triangle frame.
+    pub fn jet(&self) -> &SurfaceJet<T> {
+        self.geometry.jet()
     }
 
     /// The first-order geometry of the blended patch at the origin.
@@ -185,44 +290,36 @@ impl<T: Real> BlendedPoint<T> {
         }
     }
 
-    /// The blended field patch `f_p(s, t) = Σ_c b_c f_c(T_c(s, t))` for one quadratic field per
-    /// vertex (the fit/blend contract: constant coefficient `f_i`).
+    /// The 2-jet at the origin of the blended field `f_p(s, t) = Σ_c b_c f_c(T_c(s, t))` for one
+    /// field patch per vertex (fitted in the same domains as the vertex patches).
     ///
     /// # Errors
     /// [`BlendError::LengthMismatch`] if `fields` does not cover the vertices of the face.
-    pub fn field_patch(
-        &self,
-        fields: &[QuadraticField<T>],
-    ) -> Result<QuadraticField<T>, BlendError> {
-        let get = |c: usize| {
-            fields
+    pub fn field_jet<F: LocalField<T>>(&self, fields: &[F]) -> Result<FieldJet<T>, BlendError> {
+        let mut jets = [FieldJet::constant(T::zero()); 3];
+        for c in 0..3 {
+            let f = fields
                 .get(self.vertices[c].index())
                 .ok_or(BlendError::LengthMismatch {
                     what: "field",
                     found: fields.len(),
                     expected: self.vertices[c].index() + 1,
-                })
-        };
-        let (f0, f1, f2) = (get(0)?, get(1)?, get(2)?);
-        let composed = [
-            f0.compose_affine(&self.maps[0]),
-            f1.compose_affine(&self.maps[1]),
-            f2.compose_affine(&self.maps[2]),
-        ];
-        Ok(QuadraticField::blend3(
-            self.bary,
-            [&composed[0], &composed[1], &composed[2]],
-        ))
+                })?;
+            let o = self.maps[c].origin;
+            jets[c] = f.field_jet(o.x, o.y).reparametrize(&self.maps[c].linear);
+        }
+        Ok(blend_field_jets(self.bary, jets))
     }
 
-    /// Value, 3D gradient, Hessian (triangle-frame components, eigenvalues relative to the
-    /// metric, 3D eigenvectors) and Laplacian of the blended field at the point.
+    /// Value, 3D gradient, Hessian (triangle-frame components, world-space tangent tensor,
+    /// eigenvalues relative to the metric with 3D eigenvectors) and Laplacian of the blended
+    /// field at the point.
     ///
     /// # Errors
-    /// [`BlendError::LengthMismatch`] as [`field_patch`](Self::field_patch);
+    /// [`BlendError::LengthMismatch`] as [`field_jet`](Self::field_jet);
     /// [`BlendError::NonFinite`] if the blended field jet is not finite.
-    pub fn field(&self, fields: &[QuadraticField<T>]) -> Result<FieldOperators<T>, BlendError> {
-        let jet = self.field_patch(fields)?.field_jet(T::zero(), T::zero());
+    pub fn field<F: LocalField<T>>(&self, fields: &[F]) -> Result<FieldOperators<T>, BlendError> {
+        let jet = self.field_jet(fields)?;
         if !jet.is_finite() {
             return Err(BlendError::NonFinite { face: self.face });
         }
@@ -230,35 +327,33 @@ impl<T: Real> BlendedPoint<T> {
     }
 
     /// The linear functionals of the field outputs in the per-vertex field coefficients:
-    /// `w[c][o]` (a 6-vector over the coefficients `1, s, t, s², st, t²` of the field quadric of
-    /// corner `c`) such that output `o` ∈ (value, ∇f_x, ∇f_y, ∇f_z, Δf) `= Σ_c w[c][o] · f_c`.
-    pub fn field_functionals(&self) -> [[[T; 6]; 5]; 3] {
-        // Functionals of the blended coefficients d.
-        let jets = basis_jets::<T>();
-        let mut ell = [[T::zero(); 6]; 5];
-        for k in 0..6 {
-            let g = self.geometry.gradient(&jets[k]);
-            ell[0][k] = jets[k].f;
-            ell[1][k] = g.x;
-            ell[2][k] = g.y;
-            ell[3][k] = g.z;
-            ell[4][k] = self.geometry.laplacian(&jets[k]);
-        }
-        let mut out = [[[T::zero(); 6]; 5]; 3];
+    /// `w[c][o][0]` multiplies the value `f_c` of corner `c`'s field and `w[c][o][1 + k]` its
+    /// coefficient of monomial `k` (the corner's field basis), so that output
+    /// `o` ∈ (value, ∇f_x, ∇f_y, ∇f_z, Δf) `= Σ_c Σ_k w[c][o][k] · coefficient_k(f_c)`.
+    pub fn field_functionals(&self) -> [[[T; MAX_MONOMIALS + 1]; 5]; 3] {
+        let e = output_functionals(&self.geometry);
+        let mut out = [[[T::zero(); MAX_MONOMIALS + 1]; 5]; 3];
         for c in 0..3 {
-            for k in 0..6 {
-                let mut e = [T::zero(); 6];
-                e[k] = T::one();
-                let col = QuadraticField::new(e).compose_affine(&self.maps[c]).coeffs;
-                for o in 0..5 {
+            let o = self.maps[c].origin;
+            let jets = basis_field_jets(&self.bases[c], o.x, o.y);
+            let b = self.bary[c];
+            for (k, jet) in jets.iter().enumerate().take(self.bases[c].len() + 1) {
+                let j = jet.reparametrize(&self.maps[c].linear);
+                let v = [j.f, j.f_s, j.f_t, j.f_ss, j.f_st, j.f_tt];
+                for (row, e_o) in out[c].iter_mut().zip(&e) {
                     let mut acc = T::zero();
-                    for j in 0..6 {
-                        acc += ell[o][j] * col[j];
+                    for d in 0..6 {
+                        acc += e_o[d] * v[d];
                     }
-                    out[c][o][k] = acc * self.bary[c];
+                    row[k] = acc * b;
                 }
             }
         }
         out
+    }
+
+    /// The corners' field bases.
+    pub(crate) fn bases(&self) -> &[MonomialBasis<T>; 3] {
+        &self.bases
     }
 }

@@ -7,7 +7,7 @@
 //! contract. [`FaceCorners`] stores these nine 2D vectors per face, so evaluation does not search
 //! vertex fans.
 
-use dg_core::{Real, Vector2};
+use dg_core::{Patch, Real, Vector2};
 use dg_mesh::polar::PolarCoordinates;
 use dg_mesh::{FaceId, SurfacePoint, TriMesh, VertexId};
 
@@ -104,6 +104,60 @@ impl<T: Real> FaceCorners<T> {
                 }
             }
             Ok(polar.map_point(v, &SurfacePoint { face, bary })?)
+        })
+    }
+
+    /// The table of the domains the vertex patches were fitted in: for a
+    /// [`Patch::Height`] corner the tangent-plane coordinates `((v_m − v_c)·e1, (v_m − v_c)·e2)`
+    /// in the patch's frame, for a [`Patch::Quadric`] corner the polar coordinates of
+    /// `polar` (the fit/blend contract of every preset).
+    ///
+    /// # Errors
+    /// [`BlendError::LengthMismatch`] unless there is one patch per vertex;
+    /// [`BlendError::MissingPolar`] for a quadric corner without `polar`; as
+    /// [`from_polar`](Self::from_polar) otherwise.
+    ///
+    /// # Example
+    /// ```
+    /// use dg_mesh::{generators, FaceId};
+    /// use mesh_blend::FaceCorners;
+    /// let mesh = generators::icosphere::<f64>(2, 1.0)?;
+    /// let fit = mesh_fit::fit_mesh(&mesh)?; // jet4: tangent-plane domains
+    /// let corners = FaceCorners::from_patches(&mesh, fit.patches(), fit.polar())?;
+    /// let [a, b, _] = mesh.face_positions(FaceId(0));
+    /// // A projection is shorter than the edge, by O(h²).
+    /// let u = corners.coords(FaceId(0))[0][1].norm();
+    /// assert!(u <= (b - a).norm() && u > 0.99 * (b - a).norm());
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn from_patches(
+        mesh: &TriMesh<T>,
+        patches: &[Patch<T>],
+        polar: Option<&PolarCoordinates<T>>,
+    ) -> Result<Self, BlendError> {
+        if patches.len() != mesh.n_vertices() {
+            return Err(BlendError::LengthMismatch {
+                what: "patches",
+                found: patches.len(),
+                expected: mesh.n_vertices(),
+            });
+        }
+        Self::try_from_fn(mesh, |v, face, w| match &patches[v.index()] {
+            Patch::Height(h) => {
+                let d = mesh.position(w) - h.origin;
+                Ok(Vector2::new(d.dot(&h.frame[0]), d.dot(&h.frame[1])))
+            }
+            Patch::Quadric(_) => {
+                let polar = polar.ok_or(BlendError::MissingPolar { vertex: v })?;
+                let fv = mesh.face_vertices(face);
+                let mut bary = [T::zero(); 3];
+                for k in 0..3 {
+                    if fv[k] == w {
+                        bary[k] = T::one();
+                    }
+                }
+                Ok(polar.map_point(v, &SurfacePoint { face, bary })?)
+            }
         })
     }
 

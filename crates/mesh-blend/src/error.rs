@@ -77,7 +77,15 @@ pub enum BlendError {
         /// The vertex.
         vertex: VertexId,
     },
-    /// The fitting matrix does not have the `5n × n` CSR layout of the fit/blend contract.
+    /// A corner's patch is a log-map quadric but no polar coordinates were given to place the
+    /// other corners in its domain. Pass the fit's polar coordinates.
+    #[error("the quadric of {vertex} needs polar coordinates for its corner coordinates")]
+    MissingPolar {
+        /// The vertex.
+        vertex: VertexId,
+    },
+    /// The fitting matrix does not have the `k·n × n` CSR layout of the fit/blend contract
+    /// (`k` at least the largest field basis of the patches).
     #[error(
         "fitting matrix is {rows} × {cols} ({storage}), expected {expected_rows} × {expected_cols} CSR"
     )]
@@ -88,7 +96,7 @@ pub enum BlendError {
         cols: usize,
         /// "CSR" or "CSC".
         storage: &'static str,
-        /// `5n`.
+        /// `k·n`.
         expected_rows: usize,
         /// `n`.
         expected_cols: usize,

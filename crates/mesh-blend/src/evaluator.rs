@@ -1,12 +1,12 @@
 //! The evaluator: one mesh, its corner coordinates and vertex quadrics, either method, one point
 //! or many.
 
-use dg_core::{FieldOperators, OperatorError, QuadraticField, Quadric, Real, Vector3};
+use dg_core::{FieldOperators, LocalField, OperatorError, Parallelism, Patch, Real, Vector3};
 use dg_mesh::{SurfacePoint, TriMesh};
 use rayon::prelude::*;
 
 use crate::BlendError;
-use crate::blend::BlendedPoint;
+use crate::blend::{BlendedPoint, VertexPatch};
 use crate::corners::FaceCorners;
 use crate::frame::{PointGeometry, TriangleFrame};
 use crate::linear::{LinearPoint, VertexEstimate};
@@ -20,16 +20,6 @@ pub enum Method {
     /// The baseline: vertex estimates interpolated with barycentric weights (see
     /// [`LinearPoint`]).
     Linear,
-}
-
-/// Sequential or parallel (rayon) batch evaluation; both give identical results.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub enum Execution {
-    /// One point after the other on the calling thread.
-    Sequential,
-    /// Points split over the rayon thread pool.
-    #[default]
-    Parallel,
 }
 
 /// The per-point work of either method, done once and reused for the geometry and any number of
@@ -55,12 +45,13 @@ impl<T: Real> PointFrame<T> {
         }
     }
 
-    /// Value, gradient, Hessian and Laplacian of a field given by one quadratic per vertex.
+    /// Value, gradient, Hessian and Laplacian of a field given by one field patch per vertex
+    /// (fitted in the vertex patches' domains).
     ///
     /// # Errors
     /// [`BlendError::LengthMismatch`] if `fields` does not cover the face's vertices;
     /// [`BlendError::NonFinite`] for a non-finite result.
-    pub fn field(&self, fields: &[QuadraticField<T>]) -> Result<FieldOperators<T>, BlendError> {
+    pub fn field<F: LocalField<T>>(&self, fields: &[F]) -> Result<FieldOperators<T>, BlendError> {
         match self {
             Self::Smooth(p) => p.field(fields),
             Self::Linear(p) => p.field(fields),
@@ -68,11 +59,20 @@ impl<T: Real> PointFrame<T> {
     }
 
     /// Linear functionals of (value, ∇f_x, ∇f_y, ∇f_z, Δf) in the corner field coefficients:
-    /// `w[c][o] · coeffs(f_c)` summed over the corners `c` gives output `o`.
-    pub fn field_functionals(&self) -> [[[T; 6]; 5]; 3] {
+    /// `w[c][o][0]` multiplies the corner's value, `w[c][o][1 + k]` its coefficient `k`
+    /// ([`BlendedPoint::field_functionals`]).
+    pub fn field_functionals(&self) -> [[[T; dg_core::MAX_MONOMIALS + 1]; 5]; 3] {
         match self {
             Self::Smooth(p) => p.field_functionals(),
             Self::Linear(p) => p.field_functionals(),
+        }
+    }
+
+    /// The lengths of the three corners' field bases.
+    pub(crate) fn field_basis_lens(&self) -> [usize; 3] {
+        match self {
+            Self::Smooth(p) => p.bases().map(|b| b.len()),
+            Self::Linear(p) => p.bases.map(|b| b.len()),
         }
     }
 
@@ -104,22 +104,24 @@ pub struct PointEvaluation<T: Real> {
 
 /// Evaluates the blended (or linear baseline) operators at surface points of one mesh.
 ///
-/// Holds borrowed inputs (the mesh, the corner coordinate table, one geometry quadric per
-/// vertex) and cheap per-face / per-vertex precomputations (triangle frames, vertex estimates
-/// for the baseline). Building one for each [`Method`] over the same inputs is cheap.
+/// Holds borrowed inputs (the mesh, the corner coordinate table, one vertex patch per vertex:
+/// any [`VertexPatch`], by default the [`Patch`] of a mesh-fit preset) and cheap per-face /
+/// per-vertex precomputations (triangle frames, vertex estimates for the baseline). Building
+/// one for each [`Method`] over the same inputs is cheap.
 #[derive(Debug, Clone)]
-pub struct SurfaceEvaluator<'a, T: Real> {
+pub struct SurfaceEvaluator<'a, T: Real, P: VertexPatch<T> = Patch<T>> {
     mesh: &'a TriMesh<T>,
     corners: &'a FaceCorners<T>,
-    quadrics: &'a [Quadric<T>],
+    quadrics: &'a [P],
     method: Method,
     frames: Vec<Option<TriangleFrame<T>>>,
     estimates: Vec<Result<VertexEstimate<T>, OperatorError>>,
 }
 
-impl<'a, T: Real> SurfaceEvaluator<'a, T> {
+impl<'a, T: Real, P: VertexPatch<T>> SurfaceEvaluator<'a, T, P> {
     /// An evaluator of `method` over `mesh` with corner coordinates `corners` (built from the
-    /// polar coordinates the quadrics were fitted in) and one geometry quadric per vertex.
+    /// domains the patches were fitted in, e.g. [`FaceCorners::from_patches`]) and one vertex
+    /// patch per vertex.
     ///
     /// # Errors
     /// [`BlendError::LengthMismatch`] if `quadrics.len() != n_vertices`;
@@ -127,7 +129,7 @@ impl<'a, T: Real> SurfaceEvaluator<'a, T> {
     pub fn try_new(
         mesh: &'a TriMesh<T>,
         corners: &'a FaceCorners<T>,
-        quadrics: &'a [Quadric<T>],
+        quadrics: &'a [P],
         method: Method,
     ) -> Result<Self, BlendError> {
         if quadrics.len() != mesh.n_vertices() {
@@ -170,8 +172,8 @@ impl<'a, T: Real> SurfaceEvaluator<'a, T> {
         self.mesh
     }
 
-    /// The vertex quadrics.
-    pub fn quadrics(&self) -> &'a [Quadric<T>] {
+    /// The vertex patches.
+    pub fn patches(&self) -> &'a [P] {
         self.quadrics
     }
 
@@ -223,6 +225,7 @@ impl<'a, T: Real> SurfaceEvaluator<'a, T> {
                     frame,
                     positions,
                     estimates.map(|e| e.expect("filled above")),
+                    vertices.map(|v| self.quadrics[v.index()].field_basis()),
                 )
                 .map(|p| PointFrame::Linear(Box::new(p)))
             }
@@ -243,16 +246,16 @@ impl<'a, T: Real> SurfaceEvaluator<'a, T> {
     /// # Errors
     /// As [`frame`](Self::frame), [`PointFrame::geometry`] and [`PointFrame::field`];
     /// [`BlendError::LengthMismatch`] if a field is not one quadratic per vertex.
-    pub fn evaluate(
+    pub fn evaluate<F: LocalField<T> + Sync>(
         &self,
         p: &SurfacePoint<T>,
-        fields: &[&[QuadraticField<T>]],
+        fields: &[&[F]],
     ) -> Result<PointEvaluation<T>, BlendError> {
         self.check_fields(fields)?;
         self.evaluate_unchecked(p, fields)
     }
 
-    fn check_fields(&self, fields: &[&[QuadraticField<T>]]) -> Result<(), BlendError> {
+    fn check_fields<F>(&self, fields: &[&[F]]) -> Result<(), BlendError> {
         for f in fields {
             if f.len() != self.mesh.n_vertices() {
                 return Err(BlendError::LengthMismatch {
@@ -265,10 +268,10 @@ impl<'a, T: Real> SurfaceEvaluator<'a, T> {
         Ok(())
     }
 
-    fn evaluate_unchecked(
+    fn evaluate_unchecked<F: LocalField<T> + Sync>(
         &self,
         p: &SurfacePoint<T>,
-        fields: &[&[QuadraticField<T>]],
+        fields: &[&[F]],
     ) -> Result<PointEvaluation<T>, BlendError> {
         let frame = self.frame(p)?;
         let geometry = frame.geometry()?;
@@ -286,18 +289,18 @@ impl<'a, T: Real> SurfaceEvaluator<'a, T> {
     pub fn frames(
         &self,
         points: &[SurfacePoint<T>],
-        execution: Execution,
+        parallelism: Parallelism,
     ) -> Vec<Result<PointFrame<T>, BlendError>> {
-        map_points(points, execution, |p| self.frame(p))
+        map_points(points, parallelism, |p| self.frame(p))
     }
 
     /// [`geometry`](Self::geometry) at every point, one result per point.
     pub fn geometry_batch(
         &self,
         points: &[SurfacePoint<T>],
-        execution: Execution,
+        parallelism: Parallelism,
     ) -> Vec<Result<PointGeometry<T>, BlendError>> {
-        map_points(points, execution, |p| self.geometry(p))
+        map_points(points, parallelism, |p| self.geometry(p))
     }
 
     /// [`evaluate`](Self::evaluate) at every point, one result per point (a degenerate point
@@ -310,14 +313,14 @@ impl<'a, T: Real> SurfaceEvaluator<'a, T> {
     /// # Errors
     /// [`BlendError::LengthMismatch`] (for the whole batch) if a field is not one quadratic per
     /// vertex.
-    pub fn evaluate_batch(
+    pub fn evaluate_batch<F: LocalField<T> + Sync>(
         &self,
         points: &[SurfacePoint<T>],
-        fields: &[&[QuadraticField<T>]],
-        execution: Execution,
+        fields: &[&[F]],
+        parallelism: Parallelism,
     ) -> Result<Vec<Result<PointEvaluation<T>, BlendError>>, BlendError> {
         self.check_fields(fields)?;
-        Ok(map_points(points, execution, |p| {
+        Ok(map_points(points, parallelism, |p| {
             self.evaluate_unchecked(p, fields)
         }))
     }
@@ -327,19 +330,19 @@ impl<'a, T: Real> SurfaceEvaluator<'a, T> {
     ///
     /// # Errors
     /// As [`evaluate_batch`](Self::evaluate_batch).
-    pub fn evaluate_batch_into(
+    pub fn evaluate_batch_into<F: LocalField<T> + Sync>(
         &self,
         points: &[SurfacePoint<T>],
-        fields: &[&[QuadraticField<T>]],
-        execution: Execution,
+        fields: &[&[F]],
+        parallelism: Parallelism,
         out: &mut Vec<Result<PointEvaluation<T>, BlendError>>,
     ) -> Result<(), BlendError> {
         self.check_fields(fields)?;
         out.clear();
         let f = |p: &SurfacePoint<T>| self.evaluate_unchecked(p, fields);
-        match execution {
-            Execution::Sequential => out.extend(points.iter().map(f)),
-            Execution::Parallel => points
+        match parallelism {
+            Parallelism::Sequential => out.extend(points.iter().map(f)),
+            Parallelism::Rayon => points
                 .par_iter()
                 .with_min_len(256)
                 .map(f)
@@ -358,14 +361,14 @@ impl<'a, T: Real> SurfaceEvaluator<'a, T> {
     }
 }
 
-fn map_points<T, R, F>(points: &[SurfacePoint<T>], execution: Execution, f: F) -> Vec<R>
+fn map_points<T, R, F>(points: &[SurfacePoint<T>], parallelism: Parallelism, f: F) -> Vec<R>
 where
     T: Real,
     R: Send,
     F: Fn(&SurfacePoint<T>) -> R + Sync + Send,
 {
-    match execution {
-        Execution::Sequential => points.iter().map(f).collect(),
-        Execution::Parallel => points.par_iter().with_min_len(256).map(f).collect(),
+    match parallelism {
+        Parallelism::Sequential => points.iter().map(f).collect(),
+        Parallelism::Rayon => points.par_iter().with_min_len(256).map(f).collect(),
     }
 }

@@ -109,10 +109,10 @@ mod linear;
 mod sampling;
 mod sparse;
 
-pub use blend::BlendedPoint;
+pub use blend::{BlendedPoint, VertexPatch};
 pub use corners::FaceCorners;
 pub use error::BlendError;
-pub use evaluator::{Execution, Method, PointEvaluation, PointFrame, SurfaceEvaluator};
+pub use evaluator::{Method, PointEvaluation, PointFrame, SurfaceEvaluator};
 pub use frame::{MetricTensor, PointGeometry, TriangleFrame};
 pub use linear::{LinearPoint, VertexEstimate, piecewise_linear_gradient};
 pub use sampling::{

@@ -9,14 +9,14 @@
 //! the face (identity in the triangle frame).
 
 use dg_core::{
-    Curvature, FieldOperators, HessianEigen, JetGeometry, LocalField, Matrix2, Matrix3,
-    OperatorError, PrincipalCurvatures, QuadraticField, Quadric, Real, Vector3, epsilon, lit,
-    symmetric_eigen2,
+    Curvature, FieldOperators, HessianEigen, JetGeometry, LocalField, LocalParametrization,
+    MAX_MONOMIALS, Matrix2, Matrix3, MonomialBasis, OperatorError, PrincipalCurvatures, Real,
+    Vector3, epsilon, lit, symmetric_eigen2,
 };
 use dg_mesh::{FaceId, TriMesh, VertexId};
 
 use crate::BlendError;
-use crate::blend::basis_jets;
+use crate::blend::{basis_field_jets, output_functionals};
 use crate::frame::{MetricTensor, PointGeometry, TriangleFrame};
 
 /// The estimates of one vertex from its own quadric at the origin of its domain.
@@ -29,21 +29,20 @@ pub struct VertexEstimate<T: Real> {
 }
 
 impl<T: Real> VertexEstimate<T> {
-    /// The estimate of the vertex quadric `q` at the origin.
+    /// The estimate of the vertex patch `q` at the origin of its domain.
     ///
     /// # Errors
-    /// As [`JetGeometry::try_new`] for a degenerate quadric.
-    pub fn try_new(q: &Quadric<T>) -> Result<Self, OperatorError> {
-        let geometry =
-            JetGeometry::try_new(&dg_core::LocalParametrization::jet(q, T::zero(), T::zero()))?;
+    /// As [`JetGeometry::try_new`] for a degenerate patch.
+    pub fn try_new<P: LocalParametrization<T>>(q: &P) -> Result<Self, OperatorError> {
+        let geometry = JetGeometry::try_new(&q.jet(T::zero(), T::zero()))?;
         Ok(Self {
             curvature: geometry.curvature(),
             geometry,
         })
     }
 
-    /// The field operators of the vertex field quadric at the origin.
-    pub fn field(&self, f: &QuadraticField<T>) -> FieldOperators<T> {
+    /// The field operators of the vertex field at the origin.
+    pub fn field<F: LocalField<T>>(&self, f: &F) -> FieldOperators<T> {
         self.geometry
             .field_operators(&f.field_jet(T::zero(), T::zero()))
     }
@@ -74,6 +73,7 @@ pub struct LinearPoint<T: Real> {
     pub(crate) positions: [Vector3<T>; 3],
     pub(crate) estimates: [VertexEstimate<T>; 3],
     pub(crate) rotations: [Matrix3<T>; 3],
+    pub(crate) bases: [MonomialBasis<T>; 3],
 }
 
 impl<T: Real> LinearPoint<T> {
@@ -84,6 +84,7 @@ impl<T: Real> LinearPoint<T> {
         frame: TriangleFrame<T>,
         positions: [Vector3<T>; 3],
         estimates: [VertexEstimate<T>; 3],
+        bases: [MonomialBasis<T>; 3],
     ) -> Result<Self, BlendError> {
         let mut rotations = [Matrix3::identity(); 3];
         for c in 0..3 {
@@ -104,6 +105,7 @@ impl<T: Real> LinearPoint<T> {
             positions,
             estimates,
             rotations,
+            bases,
         })
     }
 
@@ -186,10 +188,7 @@ impl<T: Real> LinearPoint<T> {
         })
     }
 
-    fn corner_fields<'f>(
-        &self,
-        fields: &'f [QuadraticField<T>],
-    ) -> Result<[&'f QuadraticField<T>; 3], BlendError> {
+    fn corner_fields<'f, F>(&self, fields: &'f [F]) -> Result<[&'f F; 3], BlendError> {
         let get = |c: usize| {
             fields
                 .get(self.vertices[c].index())
@@ -209,7 +208,7 @@ impl<T: Real> LinearPoint<T> {
     /// # Errors
     /// [`BlendError::LengthMismatch`] if `fields` does not cover the face's vertices;
     /// [`BlendError::NonFinite`] for a non-finite result.
-    pub fn field(&self, fields: &[QuadraticField<T>]) -> Result<FieldOperators<T>, BlendError> {
+    pub fn field<F: LocalField<T>>(&self, fields: &[F]) -> Result<FieldOperators<T>, BlendError> {
         let f = self.corner_fields(fields)?;
         let ops: [FieldOperators<T>; 3] = std::array::from_fn(|c| self.estimates[c].field(f[c]));
         let mut gradient = Vector3::zeros();
@@ -244,38 +243,48 @@ impl<T: Real> LinearPoint<T> {
         }
     }
 
-    /// The gradient of the piecewise-linear interpolant of the vertex values `f_c` (the constant
-    /// coefficients of `fields`) on this face: constant on the face, in its plane.
+    /// The gradient of the piecewise-linear interpolant of the vertex values `f_c` (the values
+    /// of `fields` at their domain origins) on this face: constant on the face, in its plane.
     ///
     /// # Errors
     /// [`BlendError::LengthMismatch`] as [`field`](Self::field).
-    pub fn piecewise_linear_gradient(
+    pub fn piecewise_linear_gradient<F: LocalField<T>>(
         &self,
-        fields: &[QuadraticField<T>],
+        fields: &[F],
     ) -> Result<Vector3<T>, BlendError> {
         let f = self.corner_fields(fields)?;
+        let z = T::zero();
         Ok(face_gradient(
             &self.positions,
             &self.frame,
-            [f[0].coeffs[0], f[1].coeffs[0], f[2].coeffs[0]],
+            [f[0].value(z, z), f[1].value(z, z), f[2].value(z, z)],
         ))
     }
 
     /// Linear functionals of (value, ∇f_x, ∇f_y, ∇f_z, Δf) in the corner field coefficients,
     /// as [`BlendedPoint::field_functionals`](crate::BlendedPoint::field_functionals).
-    pub fn field_functionals(&self) -> [[[T; 6]; 5]; 3] {
-        let jets = basis_jets::<T>();
-        let mut out = [[[T::zero(); 6]; 5]; 3];
+    pub fn field_functionals(&self) -> [[[T; MAX_MONOMIALS + 1]; 5]; 3] {
+        let mut out = [[[T::zero(); MAX_MONOMIALS + 1]; 5]; 3];
         for c in 0..3 {
             let g = &self.estimates[c].geometry;
+            let e = output_functionals(g);
             let b = self.bary[c];
-            for k in 0..6 {
-                let grad = self.rotations[c] * g.gradient(&jets[k]);
-                out[c][0][k] = jets[k].f * b;
+            let jets = basis_field_jets(&self.bases[c], T::zero(), T::zero());
+            for (k, j) in jets.iter().enumerate().take(self.bases[c].len() + 1) {
+                let v = [j.f, j.f_s, j.f_t, j.f_ss, j.f_st, j.f_tt];
+                let mut o = [T::zero(); 5];
+                for (oo, e_o) in o.iter_mut().zip(&e) {
+                    for d in 0..6 {
+                        *oo += e_o[d] * v[d];
+                    }
+                }
+                // The gradient is transported into the face plane like the field outputs.
+                let grad = self.rotations[c] * Vector3::new(o[1], o[2], o[3]);
+                out[c][0][k] = o[0] * b;
                 out[c][1][k] = grad.x * b;
                 out[c][2][k] = grad.y * b;
                 out[c][3][k] = grad.z * b;
-                out[c][4][k] = g.laplacian(&jets[k]) * b;
+                out[c][4][k] = o[4] * b;
             }
         }
         out

@@ -9,7 +9,8 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use crate::BlendError;
-use crate::evaluator::{Execution, SurfaceEvaluator};
+use crate::blend::VertexPatch;
+use crate::evaluator::SurfaceEvaluator;
 
 fn check_subdivisions(k: usize) -> Result<(), BlendError> {
     if (1..=1024).contains(&k) {
@@ -249,8 +250,8 @@ pub struct Reconstruction<T: Real> {
 /// # Errors
 /// [`BlendError::InvalidParameter`] unless `1 ≤ k ≤ 1024`; the first failing point's error if
 /// a position cannot be evaluated; [`BlendError::Mesh`] if the result is not a valid mesh.
-pub fn reconstruct_mesh<T: Real>(
-    evaluator: &SurfaceEvaluator<'_, T>,
+pub fn reconstruct_mesh<T: Real, P: VertexPatch<T>>(
+    evaluator: &SurfaceEvaluator<'_, T, P>,
     k: usize,
 ) -> Result<Reconstruction<T>, BlendError> {
     check_subdivisions(k)?;
@@ -319,7 +320,7 @@ pub fn reconstruct_mesh<T: Real>(
             }
         }
     }
-    let positions = evaluator.geometry_batch(&samples, Execution::Parallel);
+    let positions = evaluator.geometry_batch(&samples, dg_core::Parallelism::Rayon);
     let positions = positions
         .into_iter()
         .map(|g| g.map(|g| g.position))

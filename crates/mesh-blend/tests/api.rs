@@ -2,10 +2,11 @@
 
 use crate::real_tests;
 use crate::support::{Setup, random_points};
-use dg_core::{QuadraticField, Quadric, Real, Vector3, lit};
+use dg_core::Parallelism;
+use dg_core::{QuadraticField, Real, lit};
 use dg_mesh::generators::{self, Jitter};
 use dg_mesh::{FaceId, SurfacePoint};
-use mesh_blend::{BlendError, Execution, Method, SurfaceEvaluator};
+use mesh_blend::{BlendError, Method, SurfaceEvaluator};
 
 fn batch_equals_pointwise<T: Real>() {
     let mesh =
@@ -17,15 +18,15 @@ fn batch_equals_pointwise<T: Real>() {
         .iter()
         .map(|p| p.x * p.y + p.z)
         .collect();
-    let field = setup.fit.fit_field(&values);
+    let field = setup.fit.fit_field(&values).unwrap();
     let points = random_points(&setup.mesh, 2000, 1);
     for method in [Method::Smooth, Method::Linear] {
         let eval = setup.evaluator(method);
         let par = eval
-            .evaluate_batch(&points, &[&field, &field], Execution::Parallel)
+            .evaluate_batch(&points, &[&field, &field], Parallelism::Rayon)
             .unwrap();
         let seq = eval
-            .evaluate_batch(&points, &[&field, &field], Execution::Sequential)
+            .evaluate_batch(&points, &[&field, &field], Parallelism::Sequential)
             .unwrap();
         assert_eq!(par, seq);
         for (p, r) in points.iter().zip(&par).step_by(97) {
@@ -33,7 +34,7 @@ fn batch_equals_pointwise<T: Real>() {
             let frame = eval.frame(p).unwrap();
             assert_eq!(frame.geometry().unwrap(), r.as_ref().unwrap().geometry);
         }
-        let geo = eval.geometry_batch(&points, Execution::Parallel);
+        let geo = eval.geometry_batch(&points, Parallelism::Rayon);
         for (g, r) in geo.iter().zip(&par) {
             assert_eq!(g.as_ref().unwrap(), &r.as_ref().unwrap().geometry);
         }
@@ -49,7 +50,7 @@ fn degenerate_inputs_are_errors<T: Real>() {
         SurfaceEvaluator::try_new(
             &setup.mesh,
             &setup.corners,
-            &setup.fit.quadrics()[1..],
+            &setup.fit.patches()[1..],
             Method::Smooth
         ),
         Err(BlendError::LengthMismatch { .. })
@@ -83,20 +84,13 @@ fn degenerate_inputs_are_errors<T: Real>() {
     ));
     // A collapsed vertex quadric (no tangent plane): every point of its faces is an error, the
     // other points are fine, and nothing is NaN.
-    let mut quadrics = setup.fit.quadrics().to_vec();
-    quadrics[0] = Quadric::new([
-        quadrics[0].coeffs[0],
-        Vector3::zeros(),
-        Vector3::zeros(),
-        Vector3::zeros(),
-        Vector3::zeros(),
-        Vector3::zeros(),
-    ]);
+    let mut quadrics = setup.fit.patches().to_vec();
+    quadrics[0] = dg_core::Patch::constant(quadrics[0].origin());
     for method in [Method::Smooth, Method::Linear] {
         let eval =
             SurfaceEvaluator::try_new(&setup.mesh, &setup.corners, &quadrics, method).unwrap();
         let points = random_points(&setup.mesh, 500, 2);
-        let results = eval.geometry_batch(&points, Execution::Parallel);
+        let results = eval.geometry_batch(&points, Parallelism::Rayon);
         let mut n_err = 0;
         for (p, r) in points.iter().zip(&results) {
             let touches = setup.mesh.face_vertices(p.face).iter().any(|v| v.0 == 0);

@@ -28,9 +28,9 @@ fn evaluate_all<T: Real>(
     points: &[SurfacePoint<T>],
     method: Method,
 ) -> Vec<PointEvaluation<T>> {
-    let field = setup.fit.fit_field(values);
+    let field = setup.fit.fit_field(values).unwrap();
     let eval = setup.evaluator(method);
-    eval.evaluate_batch(points, &[&field], mesh_blend::Execution::Parallel)
+    eval.evaluate_batch(points, &[&field], dg_core::Parallelism::Rayon)
         .unwrap()
         .into_iter()
         .map(|r| r.unwrap())

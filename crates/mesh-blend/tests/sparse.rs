@@ -3,9 +3,10 @@
 
 use crate::real_tests;
 use crate::support::{Setup, random_points, tol, v64};
+use dg_core::Parallelism;
 use dg_core::{AmbientField, Polynomial3, Real, lit, to_f64};
 use dg_mesh::generators::{self, Jitter};
-use mesh_blend::{BlendError, Execution, Method, SparseEvaluation};
+use mesh_blend::{BlendError, Method, SparseEvaluation};
 
 fn sparse_equals_pointwise<T: Real>() {
     let mesh = generators::icosphere_with::<T>(2, lit(1.3), &Jitter::new(0.3, 2)).unwrap();
@@ -17,17 +18,17 @@ fn sparse_equals_pointwise<T: Real>() {
         .iter()
         .map(|p| poly.value(p))
         .collect();
-    let field = setup.fit.fit_field(&values);
+    let field = setup.fit.fit_field(&values).unwrap();
     let m = setup.fit.fitting_matrix();
     let points = random_points(&setup.mesh, 250, 5);
     for method in [Method::Smooth, Method::Linear] {
         let eval = setup.evaluator(method);
-        let sparse = SparseEvaluation::assemble(&eval, &points, &m).unwrap();
+        let sparse = SparseEvaluation::assemble(&eval, &points, &m, Parallelism::Rayon).unwrap();
         assert!(sparse.failures.is_empty());
         assert_eq!(sparse.gradient.rows(), 3 * points.len());
         let out = sparse.apply(&values).unwrap();
         let direct = eval
-            .evaluate_batch(&points, &[&field], Execution::Sequential)
+            .evaluate_batch(&points, &[&field], Parallelism::Sequential)
             .unwrap();
         let t = tol::roundoff::<T>();
         for (k, d) in direct.iter().enumerate() {
@@ -55,7 +56,7 @@ fn sparse_equals_pointwise<T: Real>() {
     let eval = setup.evaluator(Method::Smooth);
     let wrong = sprs::CsMat::<T>::zero((3, setup.mesh.n_vertices()));
     assert!(matches!(
-        SparseEvaluation::assemble(&eval, &points, &wrong),
+        SparseEvaluation::assemble(&eval, &points, &wrong, Parallelism::Rayon),
         Err(BlendError::FitMatrixShape { .. })
     ));
 }

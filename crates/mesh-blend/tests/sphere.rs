@@ -4,9 +4,10 @@
 
 use crate::real_tests;
 use crate::support::{Setup, orders, random_points, v64};
+use dg_core::Parallelism;
 use dg_core::{Real, Vector3, lit, to_f64};
 use dg_mesh::generators::{self, Jitter};
-use mesh_blend::{Execution, Method};
+use mesh_blend::Method;
 
 /// Max errors over random points: [|∇d|−1, ∇d·n, Δd, Hessian eigenvalues, K, H].
 fn sphere_errors<T: Real>(level: u32, radius: f64, jitter: f64) -> (f64, [f64; 6]) {
@@ -19,7 +20,7 @@ fn sphere_errors<T: Real>(level: u32, radius: f64, jitter: f64) -> (f64, [f64; 6
     let eval = setup.evaluator(Method::Smooth);
     let points = random_points(&setup.mesh, 400, 7);
     let results = eval
-        .evaluate_batch(&points, &[&field], Execution::Parallel)
+        .evaluate_batch(&points, &[&field], Parallelism::Rayon)
         .unwrap();
     let mut e = [0f64; 6];
     for r in results {

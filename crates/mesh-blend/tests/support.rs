@@ -2,11 +2,10 @@
 
 #![allow(dead_code)]
 
-use dg_core::{QuadraticField, Real, Vector3, epsilon, lit, to_f64};
-use dg_mesh::polar::PolarCoordinates;
+use dg_core::{PolynomialField, Real, Vector3, epsilon, lit, to_f64};
 use dg_mesh::{FaceId, SurfacePoint, TriMesh};
 use mesh_blend::{FaceCorners, Method, SurfaceEvaluator};
-use mesh_fit::MeshFit;
+use mesh_fit::{FitPreset, MeshFit};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -45,7 +44,7 @@ pub mod tol {
     }
 }
 
-/// A mesh with its polar corner table and the mesh-fit fit (default options).
+/// A mesh with the mesh-fit fit of a preset and the corner table of its domains.
 pub struct Setup<T: Real> {
     pub mesh: TriMesh<T>,
     pub corners: FaceCorners<T>,
@@ -53,22 +52,27 @@ pub struct Setup<T: Real> {
 }
 
 impl<T: Real> Setup<T> {
+    /// The default preset (jet4).
     pub fn new(mesh: TriMesh<T>) -> Self {
-        let polar = PolarCoordinates::compute(&mesh);
-        let corners = FaceCorners::from_polar(&mesh, &polar).expect("polar of this mesh");
-        let fit = mesh_fit::fit_mesh(&mesh);
+        Self::with_preset(mesh, FitPreset::default())
+    }
+
+    pub fn with_preset(mesh: TriMesh<T>, preset: FitPreset) -> Self {
+        let fit = mesh_fit::fit_mesh_with(&mesh, &preset.options()).expect("valid preset");
+        let corners = FaceCorners::from_patches(&mesh, fit.patches(), fit.polar())
+            .expect("domains of this mesh");
         Self { mesh, corners, fit }
     }
 
     pub fn evaluator(&self, method: Method) -> SurfaceEvaluator<'_, T> {
-        SurfaceEvaluator::try_new(&self.mesh, &self.corners, self.fit.quadrics(), method)
+        SurfaceEvaluator::try_new(&self.mesh, &self.corners, self.fit.patches(), method)
             .expect("consistent inputs")
     }
 
     /// Fits the vertex values of an ambient function.
-    pub fn fit_values(&self, f: impl Fn(&Vector3<T>) -> T) -> Vec<QuadraticField<T>> {
+    pub fn fit_values(&self, f: impl Fn(&Vector3<T>) -> T) -> Vec<PolynomialField<T>> {
         let values: Vec<T> = self.mesh.positions().iter().map(f).collect();
-        self.fit.fit_field(&values)
+        self.fit.fit_field(&values).expect("one value per vertex")
     }
 
     /// Mean edge length (as f64).

@@ -3,9 +3,10 @@
 
 use crate::real_tests;
 use crate::support::{Setup, orders, random_points};
+use dg_core::Parallelism;
 use dg_core::{AnalyticSurface, Real, Torus, Vector3, lit, to_f64};
 use dg_mesh::generators::{self, Jitter};
-use mesh_blend::{Execution, Method};
+use mesh_blend::Method;
 
 fn torus_errors<T: Real>(nu: usize, nv: usize, jitter: f64) -> (f64, [f64; 2]) {
     let (big, small) = (1.0, 0.4);
@@ -16,7 +17,7 @@ fn torus_errors<T: Real>(nu: usize, nv: usize, jitter: f64) -> (f64, [f64; 2]) {
     let eval = setup.evaluator(Method::Smooth);
     let points = random_points(&setup.mesh, 400, 9);
     let mut e = [0f64; 2];
-    for g in eval.geometry_batch(&points, Execution::Parallel) {
+    for g in eval.geometry_batch(&points, Parallelism::Rayon) {
         let g = g.unwrap();
         let x = crate::support::v64(&g.position);
         let uv = torus.parameters_of(&x);

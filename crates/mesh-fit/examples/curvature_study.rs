@@ -1,22 +1,22 @@
-//! Compares the stencil policies and row weightings on the repository's test meshes against
-//! the closed-form curvatures and the libigl reference values (`data/curvature`).
+//! Vertex curvature of every preset on the repository's test meshes against the closed forms
+//! and the libigl reference values (`data/curvature`), with the fallback counts.
 //!
-//! Run: `cargo run --release -p mesh-fit --example curvature_study`.
+//! Run: `cargo run --release -p mesh-fit --example curvature_study [MESH…]` (the environment
+//! variable `MAX_KAPPA_RHO` overrides the fallback threshold, for tuning it).
 
 use dg_testdata::Csv;
-use mesh_fit::{FitOptions, RowWeighting, StencilPolicy, fit_mesh_with};
+use mesh_fit::{FitPreset, fit_mesh_with};
 
 fn mean_abs(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| (x - y).abs()).sum::<f64>() / a.len() as f64
 }
 
-fn main() {
-    let meshes = [
-        "icosphere_L2",
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let default = [
         "icosphere_L3",
         "icosphere_L4",
         "icosphere_L5",
-        "torus_reg_20x8",
         "torus_reg_40x16",
         "torus_reg_80x32",
         "torus_reg_160x64",
@@ -25,75 +25,57 @@ fn main() {
         "torus_jit_80x32",
         "torus_jit_160x64",
     ];
-    let variants: [(&str, FitOptions); 6] = [
-        ("1ring/unif", FitOptions::paper()),
-        (
-            "auto/unif",
-            FitOptions::paper().with_stencil(StencilPolicy::Auto),
-        ),
-        (
-            "auto/gauss",
-            FitOptions::default().with_stencil(StencilPolicy::Auto),
-        ),
-        (
-            "2ring/unif",
-            FitOptions::default().with_weighting(RowWeighting::Uniform),
-        ),
-        ("2ring/gauss", FitOptions::default()),
-        (
-            "1ring/gauss",
-            FitOptions::paper().with_weighting(RowWeighting::Gaussian),
-        ),
-    ];
-    println!(
-        "mean |error| of K and H (k1, k2 in the second table line); igl r5 / r2 are the peers"
-    );
+    let meshes: Vec<&str> = if args.is_empty() {
+        default.to_vec()
+    } else {
+        args.iter().map(String::as_str).collect()
+    };
+    println!("mean |error| of K and H at the vertices; libigl r5 (igl) / r2 are the peers");
     for name in meshes {
-        let mesh = dg_mesh::io::read_mesh::<f64>(dg_testdata::path(&format!("meshes/{name}.obj")))
-            .expect("test mesh reads")
-            .mesh;
+        let mesh =
+            dg_mesh::io::read_mesh::<f64>(dg_testdata::path(&format!("meshes/{name}.obj")))?.mesh;
         let csv = Csv::read(&format!("curvature/{name}.csv"));
         let (k1x, k2x) = (csv.column("k1_exact"), csv.column("k2_exact"));
         let kx: Vec<f64> = k1x.iter().zip(&k2x).map(|(a, b)| a * b).collect();
         let hx: Vec<f64> = k1x.iter().zip(&k2x).map(|(a, b)| (a + b) / 2.0).collect();
         let mut line = format!("{name:18}");
-        for (tag, r) in [("igl_k", ""), ("igl_r2_k", "r2")] {
+        for (tag, r) in [("igl_k", "r5"), ("igl_r2_k", "r2")] {
             let k1 = csv.column(&format!("{tag}1"));
             let k2 = csv.column(&format!("{tag}2"));
             let k: Vec<f64> = k1.iter().zip(&k2).map(|(a, b)| a * b).collect();
             let hh: Vec<f64> = k1.iter().zip(&k2).map(|(a, b)| (a + b) / 2.0).collect();
             line += &format!(
-                " igl{r:2} K {:.2e} H {:.2e} |",
+                " igl {r} K {:.2e} H {:.2e} |",
                 mean_abs(&k, &kx),
                 mean_abs(&hh, &hx)
             );
         }
         println!("{line}");
-        for (label, options) in &variants {
-            let fit = fit_mesh_with(&mesh, options);
-            let curv = fit.vertex_curvatures();
-            let (mut k, mut hh, mut k1, mut k2) = (vec![], vec![], vec![], vec![]);
-            for c in &curv {
-                let c = c
-                    .as_ref()
-                    .map(|c| *c)
-                    .unwrap_or_else(|_| panic!("failed vertex"));
-                k.push(c.gaussian);
-                hh.push(c.mean);
-                k1.push(c.principal.k1);
-                k2.push(c.principal.k2);
+        for preset in FitPreset::ALL {
+            let mut options = preset.options();
+            if let Some(t) = std::env::var("MAX_KAPPA_RHO")
+                .ok()
+                .and_then(|s| s.parse().ok())
+            {
+                options = options.with_max_kappa_rho(t);
             }
+            let fit = fit_mesh_with(&mesh, &options)?;
+            let c = fit.vertex_curvatures();
             let s = fit.summary();
             println!(
-                "   {label:12} K {:.2e} H {:.2e} k1 {:.2e} k2 {:.2e}  (2ring {} svd {} rows {:.1})",
-                mean_abs(&k, &kx),
-                mean_abs(&hh, &hx),
-                mean_abs(&k1, &k1x),
-                mean_abs(&k2, &k2x),
-                s.n_two_ring,
+                "   {:8} K {:.2e} H {:.2e} k1 {:.2e} k2 {:.2e}  (failed {} fallbacks small {} curved {} svd {} rows {:.1})",
+                preset.name(),
+                mean_abs(&c.gaussian, &kx),
+                mean_abs(&c.mean, &hx),
+                mean_abs(&c.k1, &k1x),
+                mean_abs(&c.k2, &k2x),
+                s.n_failed,
+                s.n_fallback_small_stencil,
+                s.n_fallback_curved,
                 s.n_svd,
                 s.mean_rows
             );
         }
     }
+    Ok(())
 }

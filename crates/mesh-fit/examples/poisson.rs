@@ -22,7 +22,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for level in 2..=6 {
         let mesh = generators::icosphere::<f64>(level, 1.0)?;
         let start = std::time::Instant::now();
-        let fit = fit_mesh(&mesh);
+        let fit = fit_mesh(&mesh)?;
         let lap = fit.laplacian_matrix().matrix;
         let fitted = start.elapsed();
         let exact: Vec<f64> = mesh.positions().iter().map(|p| y.value(p)).collect();

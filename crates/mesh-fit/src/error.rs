@@ -28,9 +28,10 @@ pub enum FitError {
         /// The vertex.
         vertex: VertexId,
     },
-    /// A fitted coefficient is not finite (overflow on extreme coordinates, or a non-finite
-    /// field value). Rescale the input or check the field.
-    #[error("{vertex}: the fit produced a non-finite coefficient")]
+    /// A design-matrix entry or a fitted coefficient is not finite (a non-finite field value,
+    /// or coordinates beyond the range of the scalar type). Caught before any decomposition.
+    /// Check the field or rescale the input.
+    #[error("{vertex}: non-finite value in the fit")]
     NonFinite {
         /// The vertex.
         vertex: VertexId,
@@ -63,4 +64,28 @@ pub enum FitError {
     /// A sparse solve produced a non-finite value (a numerically singular system).
     #[error("sparse solve produced a non-finite value")]
     NonFiniteSolution,
+    /// A per-vertex slice (field values, weights) or a vector does not have the length the
+    /// mesh or the matrix needs. Pass one value per vertex (or per column).
+    #[error("{what} has {found} entries, {expected} expected")]
+    LengthMismatch {
+        /// Which input.
+        what: &'static str,
+        /// The length needed.
+        expected: usize,
+        /// The length given.
+        found: usize,
+    },
+    /// A combination of [`FitOptions`](crate::FitOptions) that no fit implements (see
+    /// [`FitOptions::validate`](crate::FitOptions::validate)). Start from a preset.
+    #[error("invalid fit options: {reason}")]
+    InvalidOptions {
+        /// What is wrong.
+        reason: &'static str,
+    },
+    /// A preset name that is none of `jet4`, `jet3`, `quadric`, `paper`.
+    #[error("unknown fit preset `{name}` (expected jet4, jet3, quadric or paper)")]
+    UnknownPreset {
+        /// The name given.
+        name: String,
+    },
 }

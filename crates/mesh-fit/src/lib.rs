@@ -1,113 +1,123 @@
-//! # mesh-fit: quadric fitting at mesh vertices
+//! # mesh-fit: patches fitted at mesh vertices, field fits and sparse operators
 //!
 //! Step 1 of Mancinelli & Puppo, "Nearly smooth differential operators on surface meshes"
-//! (§4.1), with the conventions of the workspace's METHOD.md: at every vertex `i` a quadratic
-//! patch `x_i(s, t)` is fitted by least squares in the vertex's polar (discrete log-map) domain,
-//! and scalar or vector fields given by vertex values are fitted through the same
-//! pseudo-inverse. The quadrics are the input of the blending step (mesh-blend); on their own
-//! they give normals, curvatures and differential operators at the vertices, and a sparse
-//! gradient and Laplace–Beltrami operator.
+//! (§4.1), with the conventions and the degree-4 jets of `docs/METHOD.md`: at every vertex `i`
+//! a patch `x_i(s, t)` is fitted by weighted least squares over a stencil of neighbours, and
+//! scalar fields given by vertex values are fitted through the same pseudo-inverse. The patches
+//! are the input of the blending step (mesh-blend); on their own they give normals, curvatures
+//! and differential operators at the vertices, and a sparse gradient and Laplace–Beltrami
+//! operator.
 //!
-//! ## The fit
-//! - **Domain**: the polar coordinates of `dg_mesh::polar` (the contract shared with
-//!   mesh-blend): the 1-ring at `u_m = r_m (cos θ_m, sin θ_m)` with the angles rescaled by
-//!   `σ = 2π/Θ` inside; the 2-ring placed by unfolding across the mapped 1-ring edges. Boundary
-//!   vertices use `σ = 1` (no rescaling: the star is an exact isometry on flat and developable
-//!   meshes) and a one-sided stencil; the fit then extrapolates beyond the boundary, which is
-//!   reported in [`FitReport::boundary`].
-//! - **Design matrix** on the basis `(s, t, s², st, t²)`, one row per stencil point, rows weighted
-//!   ([`RowWeighting`]) and columns scaled by the mean 1-ring radius `r̄`, so conditioning
-//!   measures the stencil's shape and the fit is invariant under scaling.
-//! - **Pseudo-inverse `C_i`**: Cholesky on the 5×5 normal equations when they are well
-//!   conditioned, otherwise an SVD with a relative tolerance ([`FitOptions::rank_tolerance`])
-//!   giving the minimum-norm solution ([`PseudoInverseMethod`]).
-//! - **Geometry quadric**: constant coefficient `v_i` (it interpolates the vertex), the other
-//!   five `C_i (x_m − v_i)_m`. A field: `f_i` and `C_i (f_m − f_i)_m`.
-//! - **Diagnostics**: a [`FitReport`] per vertex (stencil kind and size, rank, condition
-//!   number, method, fallback); a vertex that cannot be fitted (isolated, collapsed star,
-//!   overflow) gets a [`FitError`] in its report entry, the constant quadric `v_i` and zero rows
-//!   in the matrices. Nothing returns NaN silently.
+//! ## Presets
+//! A fit is a choice of *patch*, *stencil*, *weights* and the scale `r̃`; the named presets
+//! ([`FitPreset`], [`FitOptions::jet4`] …) are what the `dg` command calls `--fit NAME`:
 //!
-//! ## Stencils and the default, from measurements
-//! [`StencilPolicy::OneRing`] is the paper's stencil; [`StencilPolicy::Auto`] grows it to the
-//! 2-ring where it has fewer than 5 points or is ill-conditioned; [`StencilPolicy::TwoRing`]
-//! always uses the 2-ring. Mean absolute errors at the vertices of the shared test meshes
-//! (`data/curvature`, closed-form truth), `K` / `H`:
+//! | name | patch (domain) | stencil | weights | fallbacks |
+//! |---|---|---|---|---|
+//! | **`jet4`** (default) | degree-4 height jet (tangent plane) | 3-ring | Gaussian σ = 1.5 | yes |
+//! | `jet3` | degree-3 height jet (tangent plane) | 2-ring | Gaussian σ = 1.5 | yes |
+//! | `quadric` | quadric (polar / log map) | 2-ring | Gaussian σ = 1 | — |
+//! | `paper` | quadric (polar / log map) | 1-ring | uniform | — |
 //!
-//! | mesh | paper (1-ring, uniform) | 2-ring, uniform | **2-ring, Gaussian (default)** | libigl r=2 | libigl r=5 |
-//! |---|---|---|---|---|---|
-//! | torus_jit_40x16 | 0.179 / 0.072 | 0.263 / 0.187 | **0.088 / 0.053** | 0.382 / 0.200 | 1.00 / 0.534 |
-//! | torus_jit_160x64 | 0.057 / 0.017 | 0.042 / 0.014 | **0.013 / 0.0039** | 0.046 / 0.015 | 0.116 / 0.066 |
-//! | torus_reg_160x64 | 0.0038 / 0.0028 | 0.015 / 0.011 | **0.0050 / 0.0032** | 0.017 / 0.010 | 0.097 / 0.056 |
-//! | icosphere_L5 | 0.00071 / 0.00036 | 0.0022 / 0.0011 | **0.00074 / 0.00037** | 0.0025 / 0.0013 | 0.013 / 0.0067 |
+//! ## The fit at vertex `i`
+//! - **Scale** `r̃_i`: the mean 1-ring radius, averaged over the closed 1-ring of `i`
+//!   ([`MeshFit::scale`]). Columns of the design matrix are the monomials of `u/r̃`, and the
+//!   Gaussian weights are `w_j = exp(−(ρ_j / (σ r̃))²)` with `ρ_j` the domain radius of point
+//!   `j`. Averaging `r̃` over the closed 1-ring (rather than the vertex's own 1-ring radius)
+//!   keeps a valence-3 vertex with very short edges from getting a tiny width and too few
+//!   effective rows. Everything is then invariant under scaling the mesh.
+//! - **Weights** multiply the rows of the design matrix and of the right-hand side, so a
+//!   squared residual carries `w_j²`.
+//! - **Tangent jets** (`jet4`, `jet3`): frame `(e1, e2, n)` with `n` the area-weighted vertex
+//!   normal ([`dg_mesh::TangentFrame`]); stencil points at their projections
+//!   `((v_j − v_i)·e1, (v_j − v_i)·e2)` with heights `z_j = (v_j − v_i)·n`; the patch
+//!   `x(s, t) = v_i + s e1 + t e2 + z(s, t) n` with `z = Σ c_ab (s/r̃)^a (t/r̃)^b`,
+//!   `1 ≤ a + b ≤ D` ([`dg_core::HeightPatch`]). Stencils are `dg_mesh::RingStencils` (capped
+//!   at very high valence).
+//! - **Log-map quadric** (`quadric`, `paper`): the polar coordinates of `dg_mesh::polar`
+//!   (1-ring, and the 2-ring placed by unfolding), vector coefficients
+//!   `x(s, t) = v_i + Σ c_k q_k(s, t)` on `q = (s, t, s², st, t²)` ([`dg_core::Quadric`]).
+//! - **Least squares**: Cholesky on the normal equations when well conditioned, otherwise an
+//!   SVD with a relative tolerance ([`FitOptions::rank_tolerance`]); non-finite input is
+//!   caught before either.
+//! - **Fallbacks** of the jets of degree ≥ 3 ([`Fallback`]): a stencil of fewer than
+//!   [`FitOptions::min_points`] points, or a stencil spanning too much of a curvature radius —
+//!   `κ ρ > 1` with `κ = max(|k1|, |k2|)` of a degree-2 jet on the 2-ring and `ρ` the largest
+//!   projected stencil radius — get that degree-2 jet (its coefficients padded, so the matrix
+//!   layout stays uniform). The threshold 1 was tuned on the test tori (see
+//!   `docs/ACCURACY.md`): the quartic still wins at `κρ ≈ 0.7` and loses at `κρ ≈ 1.35`.
+//!   Boundary vertices are flagged in [`FitReport::boundary`].
+//! - **Diagnostics**: a [`FitReport`] per vertex (patch fitted, stencil, rows, rank,
+//!   condition, method, fallback, `κρ`, boundary, cap); a vertex that cannot be fitted gets a
+//!   [`FitError`] in its entry, the constant patch `v_i` and empty rows in the matrices.
+//!   Nothing returns NaN silently.
 //!
-//! On irregular meshes the 2-ring with Gaussian row weights `exp(−(r/r̄)²)` is 2–4× more
-//! accurate than the paper's 1-ring and 3–9× more accurate than libigl; on regular meshes the
-//! 1-ring is up to 25% better. Irregular meshes are the common case, so the default is
-//! [`StencilPolicy::TwoRing`] with [`RowWeighting::Gaussian`]; [`FitOptions::paper`] gives
-//! the paper's fit. The table comes from `examples/curvature_study.rs`.
+//! ## Fields and the global form
+//! [`MeshFit::fit_field`] gives every vertex's [`dg_core::PolynomialField`]
+//! `f_i + Σ_k d_k m_k` with `d = P_i (f_j − f_i)_j` (same pseudo-inverse `P_i` as the
+//! geometry). [`MeshFit::fitting_matrix`] is the `k·n × n` CSR matrix `M` of those
+//! coefficients (`k` = 5 for the quadric, 14 for `jet4`); [`MeshFit::gradient_matrix`]
+//! (`3n × n`) and [`MeshFit::laplacian_matrix`] (`n × n`, not symmetric) combine its rows with
+//! the closed-form operators of dg-core at each vertex, as [`SparseOperator`]s with a typed
+//! [`apply`](SparseOperator::apply). **Memory**: the fit stores patches and stencils only; the
+//! pseudo-inverses are recomputed when a field or a matrix is asked for. [`solve`] (feature
+//! `solve`, on by default) is the only place where faer appears: sparse LU solves, including a
+//! Poisson problem on a closed surface. `sprs` is re-exported.
 //!
-//! ## Global form
-//! [`MeshFit::fitting_matrix`] is the `5n × n` CSR matrix `M`: rows `5i..5i+5` hold `C_i` in
-//! the stencil columns and minus its row sums in column `i`, so `M f` stacks every vertex's
-//! field coefficients and `M X` the geometry coefficients. [`MeshFit::gradient_matrix`]
-//! (`3n × n`) and [`MeshFit::laplacian_matrix`] (`n × n`, not symmetric) combine those rows
-//! with the closed-form operators of dg-core at each vertex. [`solve`] is the only place where
-//! faer appears: sparse LU solves, including a Poisson problem on a closed surface.
-//!
-//! Whole-mesh work runs in parallel with rayon and is bit-identical to the sequential path
-//! ([`fit_mesh_sequential_with`]).
+//! Whole-mesh work runs in parallel with rayon ([`FitOptions::parallelism`]) and is
+//! bit-identical to the sequential path.
 //!
 //! ## Example
 //! ```
 //! use dg_mesh::{generators, VertexId};
-//! use mesh_fit::{fit_mesh, sparse_mul_vec, FitOptions, StencilKind};
+//! use mesh_fit::{fit_mesh_with, FitOptions, FitPreset};
 //!
-//! // A jittered torus (R = 1, r = 0.4): curvatures at the vertices.
+//! // A jittered torus (R = 1, r = 0.4): curvatures at the vertices with the default jet4.
 //! let mesh = generators::torus_with::<f64>(1.0, 0.4, 80, 32, &generators::Jitter::new(0.3, 1))?;
-//! let fit = fit_mesh(&mesh);
+//! let fit = fit_mesh_with(&mesh, &FitPreset::Jet4.options())?;
 //! assert_eq!(fit.summary().n_failed, 0);
-//! let v = VertexId(0);
-//! assert_eq!(fit.report(v).as_ref().unwrap().stencil, StencilKind::TwoRing);
-//! let curvature = fit.vertex_geometry(v)?.curvature();
-//! assert!((curvature.principal.k1 - 2.5).abs() < 0.2); // k1 = 1/r
+//! let curvature = fit.vertex_geometry(VertexId(0))?.curvature();
+//! assert!((curvature.principal.k1 - 2.5).abs() < 1e-2); // k1 = 1/r at the outer equator
 //!
-//! // Fit a field and apply the sparse Laplacian: rows sum to zero.
+//! // The sparse Laplacian: rows sum to zero.
 //! let lap = fit.laplacian_matrix();
 //! let ones = vec![1.0; mesh.n_vertices()];
-//! assert!(sparse_mul_vec(&lap.matrix, &ones).iter().all(|x| x.abs() < 1e-9));
+//! assert!(lap.apply(&ones)?.iter().all(|x| x.abs() < 1e-8));
+//! // The paper's fit on the same mesh, for comparison.
+//! let paper = fit_mesh_with(&mesh, &FitOptions::paper())?;
+//! assert_eq!(paper.n_coefficients(), 5);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
 //! ## Contents
-//! - [`fit_mesh`], [`fit_mesh_with`], [`fit_mesh_with_polar`], [`fit_mesh_sequential_with`] →
-//!   [`MeshFit`]: quadrics, reports, stencils, field fits, matrices, vertex operators.
-//! - [`fit_vertex_quadric`], [`fit_vertex_quadric_with`] → [`VertexFit`]: one vertex, with its
-//!   domain points and `C_i`.
-//! - [`FitOptions`], [`StencilPolicy`], [`RowWeighting`]; [`FitReport`], [`FitSummary`],
-//!   [`FitError`].
+//! - [`fit_mesh`], [`fit_mesh_with`], [`fit_mesh_with_polar`] → [`MeshFit`]: patches, reports,
+//!   stencils, scales, field fits, matrices, vertex operators ([`VertexCurvatures`]),
+//!   [`MeshFit::vertex_fit`] → [`VertexFit`].
+//! - [`FitOptions`], [`FitPreset`], [`PatchKind`], [`StencilPolicy`], [`RowWeighting`];
+//!   [`FitReport`], [`FitSummary`], [`Fallback`], [`FitError`].
 //! - [`sparse_mul_vec`], [`SparseOperator`]; [`solve`]: [`solve_sparse`], [`solve_poisson`],
 //!   [`to_faer`].
 #![deny(missing_docs)]
 
 mod error;
+mod lsq;
 mod matrix;
 mod mesh_fit;
 mod operators;
 mod options;
-mod pseudo_inverse;
 mod report;
+#[cfg(feature = "solve")]
 pub mod solve;
-mod stencil;
 mod vertex;
 
 pub use error::FitError;
 pub use matrix::{SparseOperator, sparse_mul_vec};
 pub use mesh_fit::{
-    FitSummary, MeshFit, VertexReport, fit_mesh, fit_mesh_sequential_with, fit_mesh_with,
-    fit_mesh_with_polar,
+    FitSummary, MeshFit, VertexFit, VertexReport, fit_mesh, fit_mesh_with, fit_mesh_with_polar,
 };
-pub use options::{FitOptions, RowWeighting, StencilPolicy};
+pub use operators::VertexCurvatures;
+pub use options::{FitOptions, FitPreset, PatchKind, RowWeighting, StencilPolicy};
 pub use report::{Fallback, FitReport, PseudoInverseMethod, StencilKind};
+#[cfg(feature = "solve")]
 pub use solve::{solve_poisson, solve_sparse, to_faer};
-pub use vertex::{VertexFit, fit_vertex_quadric, fit_vertex_quadric_with};
+pub use sprs;

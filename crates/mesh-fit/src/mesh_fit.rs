@@ -1,45 +1,51 @@
-//! The fit of a whole mesh: every vertex's stencil, `C_i`, geometry quadric and report.
+//! The fit of a whole mesh: every vertex's stencil, patch and report.
 
-use dg_core::{QuadraticField, Quadric, Real, Vector3};
+use dg_core::{MAX_MONOMIALS, Parallelism, Patch, PolynomialField, Real, Vector2};
 use dg_mesh::polar::{PolarCoordinates, PolarOptions};
-use dg_mesh::{TriMesh, VertexId};
+use dg_mesh::{Csr, RingStencils, StencilOptions, TriMesh, VertexId};
 use rayon::prelude::*;
 
-use crate::vertex::{Workspace, check_polar, fit_into};
-use crate::{FitError, FitOptions, FitReport, PseudoInverseMethod, StencilKind, StencilPolicy};
-
-/// Vertices per parallel task.
-const BLOCK: usize = 512;
+use crate::vertex::{Context, Domain, Workspace, vertex_scales};
+use crate::{
+    Fallback, FitError, FitOptions, FitReport, PatchKind, PseudoInverseMethod, StencilPolicy,
+};
 
 /// One vertex's entry in [`MeshFit::reports`]: diagnostics, or why the vertex has no fit.
 pub type VertexReport = Result<FitReport, FitError>;
 
-/// The fit of every vertex of a mesh, stored flat (compressed rows: no allocation per vertex).
+/// The fit of every vertex of a mesh.
 ///
-/// Built by [`fit_mesh`] / [`fit_mesh_with`]. For each vertex `i` it holds the stencil
-/// `N(i)`, the columns of `C_i`, the geometry quadric and a [`VertexReport`]. A vertex whose
-/// fit failed has an empty stencil, the constant quadric `x(s, t) = v_i` and an `Err` report,
-/// so nothing downstream meets NaN.
+/// Built by [`fit_mesh`] / [`fit_mesh_with`]. For each vertex `i` it holds the stencil the
+/// final fit used, the fitted [`Patch`] (a log-map quadric or a tangent-plane height jet) and
+/// a [`VertexReport`]. A vertex whose fit failed has an empty stencil, the constant patch
+/// `x(s, t) = v_i` and an `Err` report, so nothing downstream meets NaN.
+///
+/// **Memory.** Geometry (patches, curvatures, normals) is all that is stored: the
+/// pseudo-inverses of the fits are recomputed, vertex by vertex, when a field is fitted or a
+/// matrix is assembled ([`fit_field`](Self::fit_field),
+/// [`fitting_matrix`](Self::fitting_matrix)), so that curvature on a million-face mesh does not
+/// hold `14 ×` stencil-size coefficients per vertex.
 ///
 /// ```
 /// use dg_mesh::generators;
 /// use mesh_fit::fit_mesh;
 /// let mesh = generators::torus::<f64>(1.0, 0.4, 40, 16)?;
-/// let fit = fit_mesh(&mesh);
+/// let fit = fit_mesh(&mesh)?;
 /// assert_eq!(fit.summary().n_failed, 0);
-/// // A linear field is fitted exactly up to its value: check the gradient at one vertex.
 /// let values: Vec<f64> = mesh.positions().iter().map(|p| p.z).collect();
-/// let fields = fit.fit_field(&values);
+/// let fields = fit.fit_field(&values)?;
 /// assert_eq!(fields.len(), mesh.n_vertices());
-/// # Ok::<(), dg_mesh::MeshError>(())
+/// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 #[derive(Debug, Clone)]
 pub struct MeshFit<T: Real> {
+    /// The positions the fits were made on (the recomputations of the pseudo-inverses read them).
+    positions: Vec<dg_core::Vector3<T>>,
     options: FitOptions,
-    polar: PolarCoordinates<T>,
-    /// Stencils and `C_i` columns, stored per block of `BLOCK` vertices as computed (no copy).
-    blocks: Vec<StencilBlock<T>>,
-    quadrics: Vec<Quadric<T>>,
+    polar: Option<PolarCoordinates<T>>,
+    scales: Vec<T>,
+    stencils: Csr<VertexId>,
+    patches: Vec<Patch<T>>,
     reports: Vec<VertexReport>,
 }
 
@@ -51,13 +57,21 @@ pub struct FitSummary {
     pub n_vertices: usize,
     /// Vertices whose fit failed (`Err` reports).
     pub n_failed: usize,
-    /// Vertices fitted on a 2-ring stencil.
-    pub n_two_ring: usize,
-    /// Vertices grown to the 2-ring by the automatic policy.
+    /// Vertices with a fallback of any kind.
     pub n_fallback: usize,
+    /// Jets: fallbacks for a stencil smaller than [`FitOptions::min_points`].
+    pub n_fallback_small_stencil: usize,
+    /// Jets: fallbacks for `κρ` above [`FitOptions::max_kappa_rho`].
+    pub n_fallback_curved: usize,
+    /// Quadric, automatic stencil: vertices grown to the 2-ring.
+    pub n_fallback_grown: usize,
+    /// Boundary vertices.
+    pub n_boundary: usize,
+    /// Vertices whose stencil was capped at high valence.
+    pub n_capped: usize,
     /// Vertices whose pseudo-inverse needed the SVD.
     pub n_svd: usize,
-    /// Vertices fitted with rank < 5.
+    /// Vertices fitted with less than full rank.
     pub n_rank_deficient: usize,
     /// Largest finite condition number reported (0 if none).
     pub max_condition: f64,
@@ -65,163 +79,123 @@ pub struct FitSummary {
     pub mean_rows: f64,
 }
 
-/// Stencils of a block of consecutive vertices: `offsets` (block length + 1) into the arrays.
-#[derive(Debug, Clone, PartialEq)]
-struct StencilBlock<T: Real> {
-    offsets: Vec<u32>,
-    stencil: Vec<VertexId>,
-    coefficients: Vec<[T; 5]>,
-}
-
-struct Block<T: Real> {
-    counts: Vec<usize>,
-    stencil: Vec<VertexId>,
-    coefficients: Vec<[T; 5]>,
-    quadrics: Vec<Quadric<T>>,
-    reports: Vec<VertexReport>,
-}
-
-fn fit_block<T: Real>(
-    mesh: &TriMesh<T>,
-    polar: &PolarCoordinates<T>,
-    range: std::ops::Range<usize>,
-    options: &FitOptions,
-    ws: &mut Workspace<T>,
-) -> Block<T> {
-    let len = range.len();
-    let mut block = Block {
-        counts: Vec::with_capacity(len),
-        stencil: Vec::with_capacity(len * 20),
-        coefficients: Vec::with_capacity(len * 20),
-        quadrics: Vec::with_capacity(len),
-        reports: Vec::with_capacity(len),
-    };
-    for i in range {
-        let v = VertexId(i as u32);
-        match fit_into(mesh, polar, v, options, ws) {
-            Ok((report, quadric)) => {
-                block.counts.push(ws.stencil.vertices.len());
-                block.stencil.extend_from_slice(&ws.stencil.vertices);
-                block.coefficients.extend_from_slice(&ws.coefficients);
-                block.quadrics.push(quadric);
-                block.reports.push(Ok(report));
-            }
-            Err(e) => {
-                block.counts.push(0);
-                let mut c = [Vector3::zeros(); 6];
-                c[0] = mesh.positions()[i];
-                block.quadrics.push(Quadric::new(c));
-                block.reports.push(Err(e));
-            }
-        }
-    }
-    block
-}
-
-fn assemble<T: Real>(
-    options: FitOptions,
-    polar: PolarCoordinates<T>,
-    n: usize,
-    blocks: Vec<Block<T>>,
-) -> MeshFit<T> {
-    let mut fit = MeshFit {
-        options,
-        polar,
-        blocks: Vec::with_capacity(blocks.len()),
-        quadrics: Vec::with_capacity(n),
-        reports: Vec::with_capacity(n),
-    };
-    for b in blocks {
-        let mut offsets = Vec::with_capacity(b.counts.len() + 1);
-        offsets.push(0u32);
-        let mut at = 0u32;
-        for &c in &b.counts {
-            at += c as u32;
-            offsets.push(at);
-        }
-        fit.quadrics.extend_from_slice(&b.quadrics);
-        fit.reports.extend(b.reports);
-        fit.blocks.push(StencilBlock {
-            offsets,
-            stencil: b.stencil,
-            coefficients: b.coefficients,
-        });
-    }
-    fit
-}
-
-/// The polar options a stencil policy needs.
-fn polar_options(options: &FitOptions, parallel: bool) -> PolarOptions {
-    PolarOptions::default()
-        .with_two_ring(options.stencil != StencilPolicy::OneRing)
-        .with_parallelism(if parallel {
-            dg_core::Parallelism::Rayon
-        } else {
-            dg_core::Parallelism::Sequential
-        })
-}
-
-/// Fits every vertex of `mesh` with the default [`FitOptions`] (in parallel).
+/// Fits every vertex of `mesh` with the default options ([`FitOptions::jet4`]).
 ///
-/// See [`fit_mesh_with`].
-pub fn fit_mesh<T: Real>(mesh: &TriMesh<T>) -> MeshFit<T> {
+/// # Errors
+/// As [`fit_mesh_with`].
+pub fn fit_mesh<T: Real>(mesh: &TriMesh<T>) -> Result<MeshFit<T>, FitError> {
     fit_mesh_with(mesh, &FitOptions::default())
 }
 
-/// Fits every vertex of `mesh` (polar coordinates, stencil, `C_i`, geometry quadric, report)
-/// in parallel with rayon. The result is bit-identical to [`fit_mesh_sequential_with`]: each
-/// vertex is computed by the same sequential code, blocks are concatenated in vertex order.
+/// Fits every vertex of `mesh`: stencils (polar charts for the log-map quadric, k-rings for the
+/// tangent jets), scales `r̃`, patches and reports, in parallel unless the options say
+/// otherwise. The result is bit-identical for every [`Parallelism`] and thread count.
 ///
-/// Never fails as a whole: a vertex that cannot be fitted gets an `Err` report (see
+/// Never fails because of one vertex: a vertex that cannot be fitted gets an `Err` report (see
 /// [`MeshFit`]).
-pub fn fit_mesh_with<T: Real>(mesh: &TriMesh<T>, options: &FitOptions) -> MeshFit<T> {
-    let polar = PolarCoordinates::compute_with(mesh, &polar_options(options, true));
-    fit_mesh_with_polar(mesh, polar, options)
+///
+/// # Errors
+/// [`FitError::InvalidOptions`] for options that [`FitOptions::validate`] refuses.
+pub fn fit_mesh_with<T: Real>(
+    mesh: &TriMesh<T>,
+    options: &FitOptions,
+) -> Result<MeshFit<T>, FitError> {
+    options.validate()?;
+    let polar = match options.patch {
+        PatchKind::LogMapQuadric => Some(PolarCoordinates::compute_with(
+            mesh,
+            &PolarOptions::default()
+                .with_two_ring(options.stencil != StencilPolicy::OneRing)
+                .with_max_two_ring(options.max_stencil_points)
+                .with_parallelism(options.parallelism),
+        )),
+        PatchKind::TangentJet { .. } => None,
+    };
+    fit_mesh_on(mesh, polar, options)
 }
 
-/// [`fit_mesh_with`] on polar coordinates the caller already has (they are kept in the
-/// result, see [`MeshFit::polar`]).
+/// [`fit_mesh_with`] for the log-map quadric on polar coordinates the caller already has
+/// (kept in the result, see [`MeshFit::polar`]).
 ///
-/// # Panics
-/// If `polar` was computed for a mesh of another size, or lacks the 2-ring while the stencil
-/// policy may need it (contract breaches).
+/// # Errors
+/// As [`fit_mesh_with`]; [`FitError::InvalidOptions`] also when the options are not a log-map
+/// quadric, `polar` lacks the 2-ring the stencil needs, or was computed for another mesh size.
 pub fn fit_mesh_with_polar<T: Real>(
     mesh: &TriMesh<T>,
     polar: PolarCoordinates<T>,
     options: &FitOptions,
-) -> MeshFit<T> {
-    check_polar(mesh, &polar, options);
-    let n = mesh.n_vertices();
-    let ranges: Vec<_> = (0..n.div_ceil(BLOCK))
-        .map(|b| b * BLOCK..((b + 1) * BLOCK).min(n))
-        .collect();
-    let blocks: Vec<Block<T>> = ranges
-        .into_par_iter()
-        .map_init(Workspace::new, |ws, r| {
-            fit_block(mesh, &polar, r, options, ws)
-        })
-        .collect();
-    assemble(*options, polar, n, blocks)
+) -> Result<MeshFit<T>, FitError> {
+    options.validate()?;
+    if options.patch != PatchKind::LogMapQuadric {
+        return Err(FitError::InvalidOptions {
+            reason: "polar coordinates are the domain of the log-map quadric only",
+        });
+    }
+    if polar.n_vertices() != mesh.n_vertices() {
+        return Err(FitError::LengthMismatch {
+            what: "polar coordinates",
+            expected: mesh.n_vertices(),
+            found: polar.n_vertices(),
+        });
+    }
+    if options.stencil != StencilPolicy::OneRing && !polar.has_two_ring() {
+        return Err(FitError::InvalidOptions {
+            reason: "the stencil needs polar coordinates with the 2-ring",
+        });
+    }
+    fit_mesh_on(mesh, Some(polar), options)
 }
 
-/// [`fit_mesh_with`] on the calling thread only (the reference for determinism tests, and
-/// for callers that parallelise at a coarser level).
-pub fn fit_mesh_sequential_with<T: Real>(mesh: &TriMesh<T>, options: &FitOptions) -> MeshFit<T> {
-    let polar = PolarCoordinates::compute_with(mesh, &polar_options(options, false));
+fn fit_mesh_on<T: Real>(
+    mesh: &TriMesh<T>,
+    polar: Option<PolarCoordinates<T>>,
+    options: &FitOptions,
+) -> Result<MeshFit<T>, FitError> {
     let n = mesh.n_vertices();
-    let mut ws = Workspace::new();
-    let blocks = (0..n.div_ceil(BLOCK))
-        .map(|b| {
-            fit_block(
-                mesh,
-                &polar,
-                b * BLOCK..((b + 1) * BLOCK).min(n),
-                options,
-                &mut ws,
-            )
-        })
-        .collect();
-    assemble(*options, polar, n, blocks)
+    let scales = vertex_scales(mesh, options.parallelism);
+    let rings = match options.patch {
+        PatchKind::TangentJet { .. } => Some(RingStencils::compute(
+            mesh,
+            &StencilOptions::default()
+                .with_rings(options.stencil.rings())
+                .with_max_points(options.max_stencil_points)
+                .with_parallelism(options.parallelism),
+        )),
+        PatchKind::LogMapQuadric => None,
+    };
+    let domain = match (&polar, &rings) {
+        (Some(p), _) => Domain::Polar(p),
+        (None, Some(r)) => Domain::Rings(r),
+        (None, None) => unreachable!("one domain per patch kind"),
+    };
+    let context = Context {
+        mesh: Some(mesh),
+        positions: mesh.positions(),
+        options,
+        scales: &scales,
+        domain,
+    };
+    let (stencils, fits) = Csr::build(n, options.parallelism, Workspace::new, |ws, i, out| {
+        let v = VertexId(i as u32);
+        match context.fit(v, ws) {
+            Ok((patch, report)) => {
+                out.extend_from_slice(&ws.ids);
+                (patch, Ok(report))
+            }
+            Err(e) => (Patch::constant(mesh.position(v)), Err(e)),
+        }
+    });
+    drop(rings);
+    let (patches, reports) = fits.into_iter().unzip();
+    Ok(MeshFit {
+        positions: mesh.positions().to_vec(),
+        options: *options,
+        polar,
+        scales,
+        stencils,
+        patches,
+        reports,
+    })
 }
 
 impl<T: Real> MeshFit<T> {
@@ -230,29 +204,43 @@ impl<T: Real> MeshFit<T> {
         &self.options
     }
 
-    /// The polar coordinates (parameter domains) the quadrics live in; mesh-blend maps
-    /// surface points into them with `PolarCoordinates::map_point`.
-    pub fn polar(&self) -> &PolarCoordinates<T> {
-        &self.polar
+    /// The polar coordinates the log-map quadrics live in (`None` for tangent jets); mesh-blend
+    /// maps surface points into them.
+    pub fn polar(&self) -> Option<&PolarCoordinates<T>> {
+        self.polar.as_ref()
     }
 
     /// Number of vertices.
     pub fn n_vertices(&self) -> usize {
-        self.quadrics.len()
+        self.patches.len()
     }
 
-    /// The geometry quadrics, one per vertex (index = vertex id). This is the slice
-    /// mesh-blend takes.
-    pub fn quadrics(&self) -> &[Quadric<T>] {
-        &self.quadrics
+    /// The number of field coefficients per vertex, `k` (5 for the quadric, 5/9/14 for jets of
+    /// degree 2/3/4): the rows per vertex of [`fitting_matrix`](Self::fitting_matrix). A
+    /// vertex that fell back to a lower degree uses the first of its rows only.
+    pub fn n_coefficients(&self) -> usize {
+        self.options.patch.n_coefficients()
     }
 
-    /// The geometry quadric of `v`.
+    /// The fitted patches, one per vertex (index = vertex id): the input of the blend.
+    pub fn patches(&self) -> &[Patch<T>] {
+        &self.patches
+    }
+
+    /// The patch of `v`.
     ///
     /// # Panics
     /// If `v` is out of range.
-    pub fn quadric(&self, v: VertexId) -> &Quadric<T> {
-        &self.quadrics[v.index()]
+    pub fn patch(&self, v: VertexId) -> &Patch<T> {
+        &self.patches[v.index()]
+    }
+
+    /// The scale `r̃` of `v`: its mean 1-ring radius averaged over its closed 1-ring.
+    ///
+    /// # Panics
+    /// If `v` is out of range.
+    pub fn scale(&self, v: VertexId) -> T {
+        self.scales[v.index()]
     }
 
     /// One report per vertex (index = vertex id).
@@ -268,29 +256,17 @@ impl<T: Real> MeshFit<T> {
         &self.reports[v.index()]
     }
 
-    /// The stencil of `v` (empty for a failed vertex).
+    /// The stencil the final fit of `v` used (empty for a failed vertex).
     ///
     /// # Panics
     /// If `v` is out of range.
     pub fn stencil(&self, v: VertexId) -> &[VertexId] {
-        let (b, j) = (v.index() / BLOCK, v.index() % BLOCK);
-        let block = &self.blocks[b];
-        &block.stencil[block.offsets[j] as usize..block.offsets[j + 1] as usize]
-    }
-
-    /// The columns of `C_i` of `v`, parallel to [`stencil`](Self::stencil).
-    ///
-    /// # Panics
-    /// If `v` is out of range.
-    pub fn coefficients(&self, v: VertexId) -> &[[T; 5]] {
-        let (b, j) = (v.index() / BLOCK, v.index() % BLOCK);
-        let block = &self.blocks[b];
-        &block.coefficients[block.offsets[j] as usize..block.offsets[j + 1] as usize]
+        self.stencils.row(v.index())
     }
 
     /// Total number of stencil entries over all vertices.
     pub fn n_stencil_entries(&self) -> usize {
-        self.blocks.iter().map(|b| b.stencil.len()).sum()
+        self.stencils.n_values()
     }
 
     /// Vertices whose fit failed, in increasing order.
@@ -303,7 +279,8 @@ impl<T: Real> MeshFit<T> {
             .collect()
     }
 
-    /// Counts of fallbacks, SVDs, rank deficiencies and failures.
+    /// Counts of fallbacks (by reason), boundary and capped vertices, SVDs, rank deficiencies
+    /// and failures.
     pub fn summary(&self) -> FitSummary {
         let mut s = FitSummary {
             n_vertices: self.n_vertices(),
@@ -315,10 +292,19 @@ impl<T: Real> MeshFit<T> {
                 Err(_) => s.n_failed += 1,
                 Ok(r) => {
                     rows += r.rows;
-                    s.n_two_ring += usize::from(r.stencil == StencilKind::TwoRing);
                     s.n_fallback += usize::from(r.fallback.is_some());
+                    match r.fallback {
+                        Some(Fallback::SmallStencil { .. }) => s.n_fallback_small_stencil += 1,
+                        Some(Fallback::CurvedStencil { .. }) => s.n_fallback_curved += 1,
+                        Some(Fallback::TooFewPoints { .. } | Fallback::IllConditioned { .. }) => {
+                            s.n_fallback_grown += 1
+                        }
+                        None => {}
+                    }
+                    s.n_boundary += usize::from(r.boundary);
+                    s.n_capped += usize::from(r.capped);
                     s.n_svd += usize::from(r.method == PseudoInverseMethod::Svd);
-                    s.n_rank_deficient += usize::from(r.rank < 5);
+                    s.n_rank_deficient += usize::from(!r.is_full_rank());
                     if r.condition.is_finite() {
                         s.max_condition = s.max_condition.max(r.condition);
                     }
@@ -334,83 +320,139 @@ impl<T: Real> MeshFit<T> {
         s
     }
 
-    fn check_len(&self, len: usize, what: &str) {
-        assert_eq!(
-            len,
-            self.n_vertices(),
-            "{what}: {len} values given for {} vertices",
-            self.n_vertices()
-        );
+    pub(crate) fn check_len(&self, len: usize, what: &'static str) -> Result<(), FitError> {
+        if len == self.n_vertices() {
+            Ok(())
+        } else {
+            Err(FitError::LengthMismatch {
+                what,
+                expected: self.n_vertices(),
+                found: len,
+            })
+        }
+    }
+
+    /// The context of the vertex fits (for recomputing their systems).
+    pub(crate) fn with_context<X>(&self, f: impl FnOnce(&Context<'_, T>) -> X) -> X {
+        let domain = match &self.polar {
+            Some(p) => Domain::Polar(p),
+            None => Domain::Tangent,
+        };
+        f(&Context {
+            mesh: None,
+            positions: &self.positions,
+            options: &self.options,
+            scales: &self.scales,
+            domain,
+        })
+    }
+
+    /// The pseudo-inverse of the final fit of `v`, recomputed: `(stencil, columns, k)` with
+    /// `k` values per stencil point (the coefficients of the vertex's field basis contributed
+    /// by that point's value). `None` for a failed vertex.
+    pub(crate) fn pseudo_inverse_into<'w>(
+        &self,
+        context: &Context<'_, T>,
+        v: VertexId,
+        ws: &'w mut Workspace<T>,
+    ) -> Option<(&'w [VertexId], &'w [T], usize)> {
+        self.report(v).as_ref().ok()?;
+        let k = context.system(v, self.stencil(v), self.patch(v), ws).ok()?;
+        Some((&ws.ids, &ws.lsq.pinv, k))
     }
 
     /// Fits one scalar field given by its vertex values: at vertex `i` the
-    /// [`QuadraticField`] with constant coefficient `f_i` and the others `C_i (f_m − f_i)_m`,
-    /// in the same domain as the geometry quadric (in parallel). A failed vertex gets the
-    /// constant field `f_i`. Non-finite values propagate to the fields of the vertices whose
-    /// stencil contains them ([`MeshFit::vertex_field_operators`] reports those vertices).
+    /// [`PolynomialField`] with value `f_i` and coefficients `Σ_j p_j (f_j − f_i)` over the
+    /// stencil, in the vertex's domain and field basis ([`Patch::field_basis`]): the same
+    /// weights and pseudo-inverse as the geometry fit. A failed vertex gets the constant field
+    /// `f_i`. Non-finite values propagate to the fields of the vertices whose stencil contains
+    /// them. In parallel unless the options say otherwise (same result).
     ///
-    /// # Panics
-    /// If `values.len()` differs from the number of vertices (a contract breach).
-    pub fn fit_field(&self, values: &[T]) -> Vec<QuadraticField<T>> {
-        self.check_len(values.len(), "fit_field");
-        (0..self.n_vertices())
-            .into_par_iter()
-            .with_min_len(BLOCK)
-            .map(|i| {
-                let fi = values[i];
-                let mut d = [T::zero(); 6];
-                d[0] = fi;
+    /// # Errors
+    /// [`FitError::LengthMismatch`] unless `values` has one entry per vertex.
+    pub fn fit_field(&self, values: &[T]) -> Result<Vec<PolynomialField<T>>, FitError> {
+        self.check_len(values.len(), "field values")?;
+        Ok(self.with_context(|context| {
+            let fit_one = |ws: &mut Workspace<T>, i: usize| {
                 let v = VertexId(i as u32);
-                for (col, w) in self.coefficients(v).iter().zip(self.stencil(v)) {
+                let fi = values[i];
+                let basis = self.patch(v).field_basis();
+                let Some((ids, pinv, k)) = self.pseudo_inverse_into(context, v, ws) else {
+                    return PolynomialField::constant(fi, basis);
+                };
+                let mut c = [T::zero(); MAX_MONOMIALS];
+                for (p, w) in pinv.chunks_exact(k).zip(ids) {
                     let df = values[w.index()] - fi;
-                    for k in 0..5 {
-                        d[k + 1] += col[k] * df;
+                    for q in 0..k {
+                        c[q] += p[q] * df;
                     }
                 }
-                QuadraticField::new(d)
-            })
-            .collect()
+                PolynomialField::new(fi, basis, c)
+            };
+            match self.options.parallelism {
+                Parallelism::Sequential => {
+                    let mut ws = Workspace::new();
+                    (0..self.n_vertices())
+                        .map(|i| fit_one(&mut ws, i))
+                        .collect()
+                }
+                Parallelism::Rayon => (0..self.n_vertices())
+                    .into_par_iter()
+                    .with_min_len(256)
+                    .map_init(Workspace::new, fit_one)
+                    .collect(),
+            }
+        }))
     }
 
-    /// Fits several scalar fields (columns) through the same `C_i`: one `Vec` of per-vertex
+    /// Fits several scalar fields (columns) through the same fits: one `Vec` of per-vertex
     /// fields per column.
     ///
-    /// # Panics
-    /// If a column's length differs from the number of vertices.
-    pub fn fit_fields(&self, columns: &[&[T]]) -> Vec<Vec<QuadraticField<T>>> {
+    /// # Errors
+    /// [`FitError::LengthMismatch`] if a column's length differs from the number of vertices.
+    pub fn fit_fields(&self, columns: &[&[T]]) -> Result<Vec<Vec<PolynomialField<T>>>, FitError> {
         columns.iter().map(|c| self.fit_field(c)).collect()
     }
 
-    /// Fits a vector-valued field (positions, a vector field in R³): at vertex `i` the
-    /// vector quadratic with constant coefficient `x_i` and the others `C_i (x_m − x_i)_m`.
-    /// Fitting the vertex positions gives the geometry quadrics back bit for bit.
+    /// The fit at one vertex with its whole system, recomputed: stencil, domain points,
+    /// pseudo-inverse columns, patch and report (for inspection and tests).
+    ///
+    /// # Errors
+    /// The vertex's report error if its fit failed.
     ///
     /// # Panics
-    /// If `values.len()` differs from the number of vertices.
-    pub fn fit_vector_field(&self, values: &[Vector3<T>]) -> Vec<Quadric<T>> {
-        self.check_len(values.len(), "fit_vector_field");
-        (0..self.n_vertices())
-            .into_par_iter()
-            .with_min_len(BLOCK)
-            .map(|i| {
-                let xi = values[i];
-                let mut c = [Vector3::zeros(); 6];
-                c[0] = xi;
-                let v = VertexId(i as u32);
-                for (col, w) in self.coefficients(v).iter().zip(self.stencil(v)) {
-                    let dx = values[w.index()] - xi;
-                    for k in 0..5 {
-                        c[k + 1] += dx * col[k];
-                    }
-                }
-                Quadric::new(c)
+    /// If `v` is out of range.
+    pub fn vertex_fit(&self, v: VertexId) -> Result<VertexFit<T>, FitError> {
+        let report = self.report(v).clone()?;
+        self.with_context(|context| {
+            let mut ws = Workspace::new();
+            let k = context.system(v, self.stencil(v), self.patch(v), &mut ws)?;
+            Ok(VertexFit {
+                vertex: v,
+                stencil: ws.ids.clone(),
+                domain: ws.points.clone(),
+                coefficients: ws.lsq.pinv.chunks_exact(k).map(<[T]>::to_vec).collect(),
+                patch: *self.patch(v),
+                report,
             })
-            .collect()
+        })
     }
+}
 
-    /// Number of stencil entries of vertex `i`.
-    pub(crate) fn stencil_len(&self, i: usize) -> usize {
-        let block = &self.blocks[i / BLOCK];
-        (block.offsets[i % BLOCK + 1] - block.offsets[i % BLOCK]) as usize
-    }
+/// Everything the fit computed at one vertex ([`MeshFit::vertex_fit`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct VertexFit<T: Real> {
+    /// The fitted vertex.
+    pub vertex: VertexId,
+    /// Stencil vertices.
+    pub stencil: Vec<VertexId>,
+    /// Their points in the domain of the vertex (polar or tangent-plane coordinates).
+    pub domain: Vec<Vector2<T>>,
+    /// Per stencil point, its column of the pseudo-inverse: the contributions of its value to
+    /// the coefficients of the vertex's field basis.
+    pub coefficients: Vec<Vec<T>>,
+    /// The patch.
+    pub patch: Patch<T>,
+    /// Diagnostics.
+    pub report: FitReport,
 }

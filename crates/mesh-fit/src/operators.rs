@@ -1,10 +1,10 @@
-//! Differential operators at the vertices, from the fitted quadrics (via dg-core's closed
-//! forms), and the sparse vertex operators built from the fitting matrix.
+//! Differential operators at the vertices, from the fitted patches (via dg-core's closed
+//! forms), and the sparse vertex operators built on the fitting matrix's rows.
 //!
-//! At vertex `i` the geometry quadric's jet at the origin `(0, 0)` of its domain gives
-//! [`JetGeometry`]; a fitted field's jet at the origin is `(f_i, d1, d2, 2 d3, d4, 2 d5)`.
-//! Every operator that is linear in the field is therefore a fixed linear combination of the
-//! five rows `5i..5i+5` of `M`, which gives the sparse operators:
+//! At vertex `i` the patch's jet at the origin of its domain gives [`JetGeometry`]; a fitted
+//! field's jet at the origin is a fixed linear function of its coefficients (only the linear
+//! and quadratic monomials are non-zero there). Every operator that is linear in the field is
+//! therefore a fixed combination of the rows of `M` of vertex `i`:
 //! - gradient (`3n × n`): `∇f = J G⁻¹ (f_s, f_t)ᵀ` (rows `3i..3i+3`, world coordinates);
 //! - Laplace–Beltrami (`n × n`): `Δf = tr(G⁻¹ Hess f)`, `Hess_ab = f_ab − Γᶜ_ab f_c`.
 //!
@@ -13,36 +13,60 @@
 //! (`Δ1 = 0`) and it is negative semi-definite in the limit (sign convention of dg-core).
 
 use dg_core::{
-    Curvature, FieldJet, FieldOperators, JetGeometry, LocalField, LocalParametrization, Real,
-    Vector3,
+    FieldJet, FieldOperators, JetGeometry, LocalField, LocalParametrization, MAX_MONOMIALS,
+    MonomialBasis, Real, Vector3,
 };
 use dg_mesh::VertexId;
-use rayon::prelude::*;
 
 use crate::matrix::{RowWeights, SparseOperator, assemble_rows};
+use crate::vertex::map_indices;
 use crate::{FitError, MeshFit};
 
-/// The jet of the field with the single coefficient `d_{k+1} = 1` at the origin.
-fn unit_jet<T: Real>(k: usize) -> FieldJet<T> {
-    let mut j = FieldJet::constant(T::zero());
-    let two = T::one() + T::one();
-    match k {
-        0 => j.f_s = T::one(),
-        1 => j.f_t = T::one(),
-        2 => j.f_ss = two,
-        3 => j.f_st = T::one(),
-        _ => j.f_tt = two,
-    }
-    j
+/// The jets at the origin of the monomials of `basis`.
+fn unit_jets<T: Real>(basis: &MonomialBasis<T>) -> [FieldJet<T>; MAX_MONOMIALS] {
+    let jets = basis.jets(T::zero(), T::zero());
+    std::array::from_fn(|k| {
+        let [f, f_s, f_t, f_ss, f_st, f_tt] = jets[k];
+        FieldJet {
+            f,
+            f_s,
+            f_t,
+            f_ss,
+            f_st,
+            f_tt,
+        }
+    })
+}
+
+/// Curvatures and normals of every vertex as plain arrays (NaN in the rows of `failed`).
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct VertexCurvatures<T: Real> {
+    /// Gaussian curvature `K`.
+    pub gaussian: Vec<T>,
+    /// Mean curvature `H` (positive on a sphere with outward normals).
+    pub mean: Vec<T>,
+    /// Larger principal curvature `k1`.
+    pub k1: Vec<T>,
+    /// Smaller principal curvature `k2`.
+    pub k2: Vec<T>,
+    /// Unit principal direction of `k1` (world coordinates).
+    pub d1: Vec<Vector3<T>>,
+    /// Unit principal direction of `k2`, `n × d1`.
+    pub d2: Vec<Vector3<T>>,
+    /// Unit normal of the fitted patch.
+    pub normal: Vec<Vector3<T>>,
+    /// Vertices without curvature (failed fit or degenerate patch), increasing.
+    pub failed: Vec<VertexId>,
 }
 
 impl<T: Real> MeshFit<T> {
-    /// The first-order geometry of the fitted quadric of `v` at the vertex (its domain
-    /// origin): metric, normal, curvatures, and the field operators of dg-core.
+    /// The first-order geometry of the fitted patch of `v` at the vertex (its domain origin):
+    /// metric, normal, curvatures, and the field operators of dg-core.
     ///
     /// # Errors
     /// [`FitError::Unfitted`] when the vertex fit failed; [`FitError::Operator`] when the
-    /// quadric is degenerate at the vertex.
+    /// patch is degenerate at the vertex.
     ///
     /// # Panics
     /// If `v` is out of range.
@@ -52,113 +76,179 @@ impl<T: Real> MeshFit<T> {
     /// use dg_mesh::{generators, VertexId};
     /// use mesh_fit::fit_mesh;
     /// let mesh = generators::icosphere::<f64>(4, 1.0)?;
-    /// let g = fit_mesh(&mesh).vertex_geometry(VertexId(5))?;
-    /// assert!((g.gaussian_curvature() - 1.0).abs() < 1e-2);
-    /// assert!((g.normal() - mesh.positions()[5]).norm() < 1e-3);
+    /// let g = fit_mesh(&mesh)?.vertex_geometry(VertexId(5))?;
+    /// assert!((g.gaussian_curvature() - 1.0).abs() < 1e-3);
+    /// assert!((g.normal() - mesh.positions()[5]).norm() < 1e-4);
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn vertex_geometry(&self, v: VertexId) -> Result<JetGeometry<T>, FitError> {
         if self.report(v).is_err() {
             return Err(FitError::Unfitted { vertex: v });
         }
-        JetGeometry::try_new(&self.quadric(v).jet(T::zero(), T::zero()))
+        JetGeometry::try_new(&self.patch(v).jet(T::zero(), T::zero()))
             .map_err(|source| FitError::Operator { vertex: v, source })
     }
 
-    /// The normal of every vertex's fitted quadric (unit, world coordinates, oriented like the
-    /// mesh), in parallel.
+    /// The normal of every vertex's fitted patch (unit, world coordinates, oriented like the
+    /// mesh), one result per vertex.
     pub fn vertex_normals(&self) -> Vec<Result<Vector3<T>, FitError>> {
         self.map_vertices(|g, _| g.normal())
     }
 
-    /// `K`, `H`, `k1 ≥ k2` and principal directions at every vertex, in parallel.
-    pub fn vertex_curvatures(&self) -> Vec<Result<Curvature<T>, FitError>> {
-        self.map_vertices(|g, _| g.curvature())
+    /// `K`, `H`, `k1 ≥ k2`, principal directions and normals at every vertex as plain arrays,
+    /// with the list of vertices where they are undefined (NaN there).
+    ///
+    /// ```
+    /// use dg_mesh::generators;
+    /// use mesh_fit::fit_mesh;
+    /// let mesh = generators::icosphere::<f64>(3, 2.0)?;
+    /// let c = fit_mesh(&mesh)?.vertex_curvatures();
+    /// assert!(c.failed.is_empty());
+    /// assert!(c.mean.iter().all(|h| (h - 0.5).abs() < 1e-3));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn vertex_curvatures(&self) -> VertexCurvatures<T> {
+        let all = self.map_vertices(|g, _| (g.curvature(), g.normal()));
+        let n = all.len();
+        let nan = dg_core::lit::<T>(f64::NAN);
+        let nan3 = Vector3::new(nan, nan, nan);
+        let mut out = VertexCurvatures {
+            gaussian: Vec::with_capacity(n),
+            mean: Vec::with_capacity(n),
+            k1: Vec::with_capacity(n),
+            k2: Vec::with_capacity(n),
+            d1: Vec::with_capacity(n),
+            d2: Vec::with_capacity(n),
+            normal: Vec::with_capacity(n),
+            failed: Vec::new(),
+        };
+        for (i, r) in all.into_iter().enumerate() {
+            match r {
+                Ok((c, normal)) => {
+                    out.gaussian.push(c.gaussian);
+                    out.mean.push(c.mean);
+                    out.k1.push(c.principal.k1);
+                    out.k2.push(c.principal.k2);
+                    out.d1.push(c.principal.d1);
+                    out.d2.push(c.principal.d2);
+                    out.normal.push(normal);
+                }
+                Err(_) => {
+                    for a in [&mut out.gaussian, &mut out.mean, &mut out.k1, &mut out.k2] {
+                        a.push(nan);
+                    }
+                    for a in [&mut out.d1, &mut out.d2, &mut out.normal] {
+                        a.push(nan3);
+                    }
+                    out.failed.push(VertexId(i as u32));
+                }
+            }
+        }
+        out
     }
 
-    /// Gradient, covariant Hessian (+ eigen-decomposition) and Laplacian of the field with
-    /// vertex values `values` at every vertex, from the fitted field quadrics.
+    /// Gradient, covariant Hessian (2×2 in the patch coordinates, 3×3 in world space, and its
+    /// eigen-decomposition) and Laplacian of the field with vertex values `values` at every
+    /// vertex, from the fitted fields. A vertex whose fitted field is not finite (a non-finite
+    /// value in its stencil) gets [`FitError::NonFinite`].
     ///
-    /// # Panics
-    /// If `values.len()` differs from the number of vertices.
-    ///
-    /// A vertex whose fitted field is not finite (a non-finite value in its stencil) gets
-    /// [`FitError::NonFinite`].
-    pub fn vertex_field_operators(&self, values: &[T]) -> Vec<Result<FieldOperators<T>, FitError>> {
-        let fields = self.fit_field(values);
-        self.map_vertices(|g, i| {
-            let jet = fields[i].field_jet(T::zero(), T::zero());
-            if jet.is_finite() {
-                Ok(g.field_operators(&jet))
-            } else {
-                Err(FitError::NonFinite {
-                    vertex: VertexId(i as u32),
-                })
-            }
-        })
-        .into_iter()
-        .map(|r| r.and_then(|x| x))
-        .collect()
+    /// # Errors
+    /// [`FitError::LengthMismatch`] unless `values` has one entry per vertex.
+    pub fn vertex_field_operators(
+        &self,
+        values: &[T],
+    ) -> Result<Vec<Result<FieldOperators<T>, FitError>>, FitError> {
+        let fields = self.fit_field(values)?;
+        Ok(self
+            .map_vertices(|g, i| {
+                let jet = fields[i].field_jet(T::zero(), T::zero());
+                if jet.is_finite() {
+                    Ok(g.field_operators(&jet))
+                } else {
+                    Err(FitError::NonFinite {
+                        vertex: VertexId(i as u32),
+                    })
+                }
+            })
+            .into_iter()
+            .map(|r| r.and_then(|x| x))
+            .collect())
     }
 
     fn map_vertices<X: Send>(
         &self,
         f: impl Fn(&JetGeometry<T>, usize) -> X + Sync,
     ) -> Vec<Result<X, FitError>> {
-        (0..self.n_vertices())
-            .into_par_iter()
-            .with_min_len(512)
-            .map(|i| self.vertex_geometry(VertexId(i as u32)).map(|g| f(&g, i)))
-            .collect()
+        map_indices(self.n_vertices(), self.options().parallelism, |i| {
+            self.vertex_geometry(VertexId(i as u32)).map(|g| f(&g, i))
+        })
     }
 
-    /// The sparse gradient `G` (`3n × n`, CSR): rows `3i..3i+3` give the world-coordinate
-    /// gradient `∇f = J G⁻¹ (f_s, f_t)ᵀ` of the fitted field at vertex `i`.
-    /// Vertices without a (non-degenerate) fit have zero rows and are listed in
-    /// [`SparseOperator::undefined`].
+    /// The sparse gradient (`3n × n`, CSR): rows `3i..3i+3` give the world-coordinate
+    /// gradient `∇f = J G⁻¹ (f_s, f_t)ᵀ` of the fitted field at vertex `i`. Vertices without a
+    /// (non-degenerate) fit have zero rows and are listed in [`SparseOperator::undefined`].
     pub fn gradient_matrix(&self) -> SparseOperator<T> {
         let weights = |i: usize| {
-            let g = self.vertex_geometry(VertexId(i as u32)).ok()?;
-            let mut w = [[T::zero(); 5]; 3];
-            for k in 0..2 {
-                let grad = g.gradient(&unit_jet(k));
+            let v = VertexId(i as u32);
+            let g = self.vertex_geometry(v).ok()?;
+            let basis = self.patch(v).field_basis();
+            let jets = unit_jets(&basis);
+            let mut w = [[T::zero(); MAX_MONOMIALS]; 3];
+            for (q, jet) in jets.iter().enumerate().take(basis.len()) {
+                let grad = g.gradient(jet);
                 for r in 0..3 {
-                    w[r][k] = grad[r];
+                    w[r][q] = grad[r];
                 }
             }
             Some(w)
         };
-        assemble_rows::<T, 3>(self, RowWeights::PerVertex(&weights))
+        assemble_rows(
+            self,
+            3,
+            RowWeights::PerVertex {
+                rows: 3,
+                weights: &weights,
+            },
+        )
     }
 
-    /// The sparse Laplace–Beltrami operator `L` (`n × n`, CSR): row `i` gives
+    /// The sparse Laplace–Beltrami operator (`n × n`, CSR): row `i` gives
     /// `Δf = tr(G⁻¹ Hess f)` of the fitted field at vertex `i` (dg-core sign convention:
     /// `ΔY = −l(l+1)Y` on the unit sphere). Not symmetric; rows sum to zero.
     ///
     /// # Example
     /// ```
     /// use dg_mesh::generators;
-    /// use mesh_fit::{fit_mesh, sparse_mul_vec};
+    /// use mesh_fit::fit_mesh;
     /// let mesh = generators::icosphere::<f64>(4, 1.0)?;
-    /// let lap = fit_mesh(&mesh).laplacian_matrix();
+    /// let lap = fit_mesh(&mesh)?.laplacian_matrix();
     /// assert!(lap.undefined.is_empty());
     /// // Δz = −2z on the unit sphere.
     /// let z: Vec<f64> = mesh.positions().iter().map(|p| p.z).collect();
-    /// let lz = sparse_mul_vec(&lap.matrix, &z);
-    /// for (l, z) in lz.iter().zip(&z) {
-    ///     assert!((l + 2.0 * z).abs() < 1e-2);
+    /// for (l, z) in lap.apply(&z)?.iter().zip(&z) {
+    ///     assert!((l + 2.0 * z).abs() < 1e-3);
     /// }
-    /// # Ok::<(), dg_mesh::MeshError>(())
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn laplacian_matrix(&self) -> SparseOperator<T> {
         let weights = |i: usize| {
-            let g = self.vertex_geometry(VertexId(i as u32)).ok()?;
-            let mut w = [[T::zero(); 5]; 1];
-            for k in 0..5 {
-                w[0][k] = g.laplacian(&unit_jet(k));
+            let v = VertexId(i as u32);
+            let g = self.vertex_geometry(v).ok()?;
+            let basis = self.patch(v).field_basis();
+            let jets = unit_jets(&basis);
+            let mut w = [[T::zero(); MAX_MONOMIALS]; 3];
+            for (q, jet) in jets.iter().enumerate().take(basis.len()) {
+                w[0][q] = g.laplacian(jet);
             }
             Some(w)
         };
-        assemble_rows::<T, 1>(self, RowWeights::PerVertex(&weights))
+        assemble_rows(
+            self,
+            1,
+            RowWeights::PerVertex {
+                rows: 1,
+                weights: &weights,
+            },
+        )
     }
 }

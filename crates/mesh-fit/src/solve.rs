@@ -52,19 +52,22 @@ fn lu_solve(a: &SparseColMat<usize, f64>, rhs: &[f64]) -> Result<Vec<f64>, FitEr
 /// [`FitError::Solve`] if the factorisation fails, [`FitError::NonFiniteSolution`] if the
 /// matrix is numerically singular.
 ///
-/// # Panics
-/// If `A` is not square or `b.len()` differs from its size (contract breaches).
+/// [`FitError::LengthMismatch`] if `A` is not square or `b.len()` differs from its size.
 pub fn solve_sparse<T: Real>(a: &CsMat<T>, b: &[T]) -> Result<Vec<T>, FitError> {
-    assert_eq!(
-        a.rows(),
-        a.cols(),
-        "solve_sparse: the matrix must be square"
-    );
-    assert_eq!(
-        b.len(),
-        a.rows(),
-        "solve_sparse: right-hand side of wrong length"
-    );
+    if a.rows() != a.cols() {
+        return Err(FitError::LengthMismatch {
+            what: "matrix columns (a square matrix)",
+            expected: a.rows(),
+            found: a.cols(),
+        });
+    }
+    if b.len() != a.rows() {
+        return Err(FitError::LengthMismatch {
+            what: "right-hand side",
+            expected: a.rows(),
+            found: b.len(),
+        });
+    }
     let fa = to_faer(a)?;
     let rhs: Vec<f64> = b.iter().map(|&x| to_f64(x)).collect();
     Ok(lu_solve(&fa, &rhs)?.into_iter().map(lit).collect())
@@ -88,17 +91,15 @@ pub fn solve_sparse<T: Real>(a: &CsMat<T>, b: &[T]) -> Result<Vec<T>, FitError> 
 /// positive weight vector, typically vertex areas or ones.
 ///
 /// # Errors
-/// As [`solve_sparse`].
-///
-/// # Panics
-/// If the lengths of `b` and `a` differ from the size of `L` (contract breaches).
+/// As [`solve_sparse`]; [`FitError::LengthMismatch`] if the lengths of `b` and `a` differ from
+/// the size of `L`.
 ///
 /// # Example
 /// ```
 /// use dg_mesh::generators;
 /// use mesh_fit::{fit_mesh, solve_poisson};
 /// let mesh = generators::icosphere::<f64>(3, 1.0)?;
-/// let lap = fit_mesh(&mesh).laplacian_matrix().matrix;
+/// let lap = fit_mesh(&mesh)?.laplacian_matrix().matrix;
 /// // Δz = −2z on the unit sphere: solve Δu = −2z and get u ≈ z back.
 /// let z: Vec<f64> = mesh.positions().iter().map(|p| p.z).collect();
 /// let b: Vec<f64> = z.iter().map(|z| -2.0 * z).collect();
@@ -115,13 +116,19 @@ pub fn solve_poisson<T: Real>(
     a: &[T],
 ) -> Result<(Vec<T>, T), FitError> {
     let n = laplacian.rows();
-    assert_eq!(
-        laplacian.cols(),
-        n,
-        "solve_poisson: the Laplacian must be square"
-    );
-    assert_eq!(b.len(), n, "solve_poisson: right-hand side of wrong length");
-    assert_eq!(a.len(), n, "solve_poisson: weight vector of wrong length");
+    for (what, found) in [
+        ("Laplacian columns", laplacian.cols()),
+        ("right-hand side", b.len()),
+        ("weights", a.len()),
+    ] {
+        if found != n {
+            return Err(FitError::LengthMismatch {
+                what,
+                expected: n,
+                found,
+            });
+        }
+    }
     let mut triplets: Vec<Triplet<usize, usize, f64>> = laplacian
         .iter()
         .map(|(v, (r, c))| Triplet::new(r, c, to_f64(*v)))

@@ -1,245 +1,454 @@
-//! The fit at one vertex: stencil, pseudo-inverse `C_i`, geometry quadric.
+//! The fit at one vertex: stencil, domain points, weights, pseudo-inverse, patch, report.
 
-use dg_core::{QuadraticField, Quadric, Real, Vector2, Vector3};
+use dg_core::{
+    HeightPatch, JetGeometry, LocalParametrization, MAX_MONOMIALS, MonomialBasis, Patch, Quadric,
+    Real, Vector2, Vector3, from_usize, to_f64,
+};
 use dg_mesh::polar::{PolarCoordinates, PolarStatus};
-use dg_mesh::{TriMesh, VertexId};
+use dg_mesh::{RingStencils, TangentFrame, TriMesh, VertexId};
 
-use crate::pseudo_inverse::{design_condition, pseudo_inverse_into};
-use crate::stencil::Stencil;
-use crate::{Fallback, FitError, FitOptions, FitReport, RowWeighting, StencilKind, StencilPolicy};
+use crate::lsq::{Lsq, LsqInfo};
+use crate::{
+    Fallback, FitError, FitOptions, FitReport, PatchKind, RowWeighting, StencilKind, StencilPolicy,
+};
 
-/// Everything the fit computed at one vertex.
-///
-/// `coefficients[m]` is column `m` of the pseudo-inverse `C_i` (5 × stencil size): the
-/// contributions of stencil point `m` to the coefficients of `(s, t, s², st, t²)`. The geometry
-/// quadric is `x(s, t) = v_i + Σ_k c_k q_k(s, t)` with `c = C_i (x_m − v_i)_m`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct VertexFit<T: Real> {
-    /// The fitted vertex.
-    pub vertex: VertexId,
-    /// Stencil vertices: the 1-ring in fan order, then (for a 2-ring stencil) the 2-ring.
-    pub stencil: Vec<VertexId>,
-    /// Their points in the polar domain of the vertex, parallel to `stencil`.
-    pub domain: Vec<Vector2<T>>,
-    /// Columns of `C_i`, parallel to `stencil`.
-    pub coefficients: Vec<[T; 5]>,
-    /// The geometry quadric (constant coefficient `v_i`).
-    pub quadric: Quadric<T>,
-    /// Diagnostics.
-    pub report: FitReport,
+/// Where stencils and domain points come from.
+pub(crate) enum Domain<'a, T: Real> {
+    /// Log-map quadric: the polar charts.
+    Polar(&'a PolarCoordinates<T>),
+    /// Tangent jets: ring stencils projected on each vertex's tangent plane.
+    Rings(&'a RingStencils),
+    /// Tangent jets after the fit: stencils come from the stored fit (recomputation only).
+    Tangent,
 }
 
-impl<T: Real> VertexFit<T> {
-    /// The quadratic field fitted to vertex values: constant coefficient `f_i`, the others
-    /// `C_i (f_m − f_i)_m`.
-    ///
-    /// # Panics
-    /// If `values` has fewer entries than the mesh has vertices (a contract breach).
-    pub fn fit_field(&self, values: &[T]) -> QuadraticField<T> {
-        let fi = values[self.vertex.index()];
-        let mut d = [T::zero(); 6];
-        d[0] = fi;
-        for (col, w) in self.coefficients.iter().zip(&self.stencil) {
-            let df = values[w.index()] - fi;
-            for k in 0..5 {
-                d[k + 1] += col[k] * df;
-            }
-        }
-        QuadraticField::new(d)
-    }
+/// Everything a vertex fit reads (`mesh` only while fitting; a recomputation of a stored fit's
+/// system needs the positions alone).
+pub(crate) struct Context<'a, T: Real> {
+    pub mesh: Option<&'a TriMesh<T>>,
+    pub positions: &'a [Vector3<T>],
+    pub options: &'a FitOptions,
+    /// `r̃` per vertex.
+    pub scales: &'a [T],
+    pub domain: Domain<'a, T>,
 }
 
-/// Reusable scratch buffers of the per-vertex fit.
+/// Reusable scratch of the per-vertex fit (never changes results).
 #[derive(Debug, Clone)]
 pub(crate) struct Workspace<T: Real> {
-    pub stencil: Stencil<T>,
-    pub weights: Vec<T>,
-    pub coefficients: Vec<[T; 5]>,
+    pub lsq: Lsq<T>,
+    /// Stencil vertices of the system in `lsq`.
+    pub ids: Vec<VertexId>,
+    /// Their domain points.
+    pub points: Vec<Vector2<T>>,
+    /// Their heights over the tangent plane (jets).
+    pub heights: Vec<T>,
 }
 
 impl<T: Real> Workspace<T> {
     pub(crate) fn new() -> Self {
         Self {
-            stencil: Stencil::new(),
-            weights: Vec::new(),
-            coefficients: Vec::new(),
+            lsq: Lsq::new(),
+            ids: Vec::new(),
+            points: Vec::new(),
+            heights: Vec::new(),
         }
     }
 }
 
-fn fill_weights<T: Real>(stencil: &Stencil<T>, weighting: RowWeighting, out: &mut Vec<T>) {
-    out.clear();
-    if weighting == RowWeighting::Gaussian {
-        let inv = T::one() / stencil.mean_radius;
-        let inv2 = inv * inv;
-        out.extend(
-            stencil
-                .points
-                .iter()
-                .map(|p| (-(p.norm_squared() * inv2)).exp()),
-        );
+/// `|v|` without overflow or underflow of the squares.
+pub(crate) fn robust_norm<T: Real>(v: Vector3<T>) -> T {
+    let m = v.x.abs().max(v.y.abs()).max(v.z.abs());
+    if m > T::zero() {
+        (v / m).norm() * m
+    } else {
+        T::zero()
     }
 }
 
-/// The fit at `v` into the workspace: on success the stencil is in `ws.stencil`, the columns
-/// of `C_i` in `ws.coefficients`.
-pub(crate) fn fit_into<T: Real>(
+/// `r̃_i`: the mean 1-ring radius, averaged over the closed 1-ring of `i` (METHOD-JETS step 4
+/// of `docs/METHOD.md`). Vertices without neighbours get 0.
+pub(crate) fn vertex_scales<T: Real>(
     mesh: &TriMesh<T>,
-    polar: &PolarCoordinates<T>,
-    v: VertexId,
-    options: &FitOptions,
-    ws: &mut Workspace<T>,
-) -> Result<(FitReport, Quadric<T>), FitError> {
-    ws.coefficients.clear();
-    ws.stencil.load_one_ring(polar, v)?;
-    let n1 = ws.stencil.n_one_ring;
-    let mut fallback = None;
-    let two_ring = match options.stencil {
-        StencilPolicy::OneRing => false,
-        StencilPolicy::TwoRing => true,
-        StencilPolicy::Auto => {
-            if n1 < options.min_rows.max(1) {
-                fallback = Some(Fallback::TooFewPoints { found: n1 });
-            } else {
-                fill_weights(&ws.stencil, options.weighting, &mut ws.weights);
-                let condition =
-                    design_condition(&ws.stencil.points, &ws.weights, ws.stencil.mean_radius);
-                if condition.is_nan() || condition > options.max_condition {
-                    fallback = Some(Fallback::IllConditioned { condition });
-                }
-            }
-            fallback.is_some()
+    parallelism: dg_core::Parallelism,
+) -> Vec<T> {
+    let topo = mesh.topology();
+    let n = mesh.n_vertices();
+    let own = |i: usize| {
+        let v = VertexId(i as u32);
+        let fan = topo.vertex_fan(v);
+        if fan.is_empty() {
+            return T::zero();
         }
-    };
-    if two_ring {
-        ws.stencil.extend_two_ring(polar, v);
-    }
-    fill_weights(&ws.stencil, options.weighting, &mut ws.weights);
-    let info = pseudo_inverse_into(
-        &ws.stencil.points,
-        &ws.weights,
-        ws.stencil.mean_radius,
-        options.rank_tolerance,
-        &mut ws.coefficients,
-    );
-    let pos = mesh.positions();
-    let vi = pos[v.index()];
-    let mut coeffs = [Vector3::zeros(); 6];
-    coeffs[0] = vi;
-    for (col, w) in ws.coefficients.iter().zip(&ws.stencil.vertices) {
-        let dx = pos[w.index()] - vi;
-        for k in 0..5 {
-            coeffs[k + 1] += dx * col[k];
-        }
-    }
-    if !coeffs.iter().all(|c| c.iter().all(|x| x.is_finite()))
-        || !ws
-            .coefficients
+        let x = mesh.position(v);
+        let sum = fan
             .iter()
-            .all(|c| c.iter().all(|x| x.is_finite()))
-    {
-        return Err(FitError::NonFinite { vertex: v });
-    }
-    let report = FitReport {
-        stencil: if two_ring {
-            StencilKind::TwoRing
-        } else {
-            StencilKind::OneRing
-        },
-        rows: ws.stencil.points.len(),
-        rank: info.rank,
-        condition: info.condition,
-        method: info.method,
-        fallback,
-        boundary: mesh.topology().is_boundary_vertex(v),
-        degenerate_star: polar.status(v) == PolarStatus::DegenerateStar,
+            .fold(T::zero(), |s, &w| s + robust_norm(mesh.position(w) - x));
+        sum / from_usize(fan.len())
     };
-    Ok((report, Quadric::new(coeffs)))
-}
-
-/// Fits the geometry quadric at vertex `v` with the default [`FitOptions`].
-///
-/// See [`fit_vertex_quadric_with`].
-///
-/// # Errors
-/// As [`fit_vertex_quadric_with`].
-///
-/// # Panics
-/// As [`fit_vertex_quadric_with`].
-pub fn fit_vertex_quadric<T: Real>(
-    mesh: &TriMesh<T>,
-    polar: &PolarCoordinates<T>,
-    v: VertexId,
-) -> Result<VertexFit<T>, FitError> {
-    fit_vertex_quadric_with(mesh, polar, v, &FitOptions::default())
-}
-
-/// Fits the geometry quadric at vertex `v`: stencil in the polar domain of `v` (`polar`, the
-/// `dg_mesh::polar` coordinates of `mesh`), the weighted least-squares pseudo-inverse `C_i` of
-/// the design matrix on `(s, t, s², st, t²)`, and
-/// `x(s, t) = v_i + Σ_k (C_i (x_m − v_i)_m)_k q_k(s, t)` (Mancinelli & Puppo, §4.1).
-///
-/// # Errors
-/// [`FitError::IsolatedVertex`] for a vertex of no face, [`FitError::DegenerateStencil`] when
-/// every neighbour coincides with the vertex, [`FitError::NonFinite`] when the fit overflows.
-///
-/// # Panics
-/// If `v` is not a vertex of `mesh`, if `polar` was computed for a mesh of another size, or if
-/// the stencil policy may need the 2-ring and `polar` has none (contract breaches).
-///
-/// # Example
-/// ```
-/// use dg_core::{JetGeometry, LocalParametrization};
-/// use dg_mesh::{generators, polar::PolarCoordinates, VertexId};
-/// use mesh_fit::{fit_vertex_quadric_with, FitOptions};
-/// let sphere = generators::icosphere::<f64>(3, 2.0)?;
-/// let polar = PolarCoordinates::compute(&sphere);
-/// let fit = fit_vertex_quadric_with(&sphere, &polar, VertexId(17), &FitOptions::default())?;
-/// assert!(fit.report.is_full_rank());
-/// let geometry = JetGeometry::try_new(&fit.quadric.jet(0.0, 0.0))?;
-/// assert!((geometry.mean_curvature() - 0.5).abs() < 1e-2);
-/// # Ok::<(), Box<dyn std::error::Error>>(())
-/// ```
-pub fn fit_vertex_quadric_with<T: Real>(
-    mesh: &TriMesh<T>,
-    polar: &PolarCoordinates<T>,
-    v: VertexId,
-    options: &FitOptions,
-) -> Result<VertexFit<T>, FitError> {
-    assert!(
-        v.index() < mesh.n_vertices(),
-        "fit_vertex_quadric: {v} out of range for a mesh of {} vertices",
-        mesh.n_vertices()
-    );
-    check_polar(mesh, polar, options);
-    let mut ws = Workspace::new();
-    let (report, quadric) = fit_into(mesh, polar, v, options, &mut ws)?;
-    Ok(VertexFit {
-        vertex: v,
-        stencil: ws.stencil.vertices,
-        domain: ws.stencil.points,
-        coefficients: ws.coefficients,
-        quadric,
-        report,
+    let radii = map_indices(n, parallelism, own);
+    map_indices(n, parallelism, |i| {
+        let v = VertexId(i as u32);
+        let fan = topo.vertex_fan(v);
+        let mut sum = radii[i];
+        let mut count = 1usize;
+        for &w in fan {
+            sum += radii[w.index()];
+            count += 1;
+        }
+        sum / from_usize(count)
     })
 }
 
-/// Panics unless `polar` fits `mesh` and has the 2-ring when the policy may need it.
-pub(crate) fn check_polar<T: Real>(
-    mesh: &TriMesh<T>,
-    polar: &PolarCoordinates<T>,
-    options: &FitOptions,
-) {
-    assert_eq!(
-        polar.n_vertices(),
-        mesh.n_vertices(),
-        "polar coordinates of {} vertices given for a mesh of {} vertices",
-        polar.n_vertices(),
-        mesh.n_vertices()
-    );
-    assert!(
-        options.stencil == StencilPolicy::OneRing || polar.has_two_ring(),
-        "the stencil policy {:?} needs polar coordinates with the 2-ring",
-        options.stencil
-    );
+/// `(0..n).map(f)` in parallel or not (same values).
+pub(crate) fn map_indices<X: Send>(
+    n: usize,
+    parallelism: dg_core::Parallelism,
+    f: impl Fn(usize) -> X + Sync,
+) -> Vec<X> {
+    use rayon::prelude::*;
+    match parallelism {
+        dg_core::Parallelism::Sequential => (0..n).map(f).collect(),
+        dg_core::Parallelism::Rayon => (0..n).into_par_iter().with_min_len(512).map(&f).collect(),
+    }
+}
+
+impl<T: Real> Context<'_, T> {
+    fn weight(&self, rho: T, scale: T) -> Option<T> {
+        match self.options.weighting {
+            RowWeighting::Uniform => None,
+            RowWeighting::Gaussian { sigma } => {
+                let x = rho / (scale * dg_core::lit::<T>(sigma));
+                Some((-(x * x)).exp())
+            }
+        }
+    }
+
+    /// Fills `ws.lsq` with the design of `ws.points` in `basis` (weights from the options).
+    fn design(&self, scale: T, basis: &MonomialBasis<T>, ws: &mut Workspace<T>) {
+        let k = basis.len();
+        let inv = T::one() / scale;
+        ws.lsq.rows.clear();
+        ws.lsq.weights.clear();
+        let mut m = [T::zero(); MAX_MONOMIALS];
+        for p in &ws.points {
+            basis.values(p.x * inv, p.y * inv, &mut m);
+            ws.lsq.rows.extend_from_slice(&m[..k]);
+            if let Some(w) = self.weight(p.norm(), scale) {
+                ws.lsq.weights.push(w);
+            }
+        }
+    }
+
+    /// Loads the stencil `ids` of a tangent-plane fit and its projections.
+    fn load_projected(&self, frame: &TangentFrame<T>, ids: &[VertexId], ws: &mut Workspace<T>) {
+        ws.ids.clear();
+        ws.points.clear();
+        ws.heights.clear();
+        for &w in ids {
+            let l = frame.local(&self.positions[w.index()]);
+            ws.ids.push(w);
+            ws.points.push(Vector2::new(l.x, l.y));
+            ws.heights.push(l.z);
+        }
+    }
+
+    /// Loads the first `len` polar stencil points of `v` (1-ring, then 2-ring).
+    fn load_polar(
+        &self,
+        polar: &PolarCoordinates<T>,
+        v: VertexId,
+        len: usize,
+        ws: &mut Workspace<T>,
+    ) {
+        ws.ids.clear();
+        ws.points.clear();
+        for &(w, u) in polar.one_ring(v).iter().chain(polar.two_ring(v)).take(len) {
+            ws.ids.push(w);
+            ws.points.push(u);
+        }
+    }
+
+    /// Solves the loaded system; the pseudo-inverse is in `ws.lsq.pinv`.
+    fn solve(&self, v: VertexId, k: usize, ws: &mut Workspace<T>) -> Result<LsqInfo, FitError> {
+        if !ws.lsq.is_finite() {
+            return Err(FitError::NonFinite { vertex: v });
+        }
+        let info = ws.lsq.solve(k, self.options.rank_tolerance);
+        if ws.lsq.pinv.iter().all(|x| x.is_finite()) {
+            Ok(info)
+        } else {
+            Err(FitError::NonFinite { vertex: v })
+        }
+    }
+
+    fn scale(&self, v: VertexId) -> Result<T, FitError> {
+        let scale = self.scales[v.index()];
+        if scale > T::zero() && scale.is_finite() {
+            Ok(scale)
+        } else {
+            Err(FitError::DegenerateStencil { vertex: v })
+        }
+    }
+
+    fn report(
+        &self,
+        v: VertexId,
+        patch: PatchKind,
+        rings: usize,
+        info: LsqInfo,
+        rows: usize,
+    ) -> FitReport {
+        let boundary = self
+            .mesh
+            .is_some_and(|m| m.topology().is_boundary_vertex(v));
+        let (capped, degenerate_star) = match self.domain {
+            Domain::Polar(polar) => (
+                rings > 1 && polar.is_two_ring_capped(v),
+                polar.status(v) == PolarStatus::DegenerateStar,
+            ),
+            Domain::Rings(stencils) => (stencils.is_capped(v), false),
+            Domain::Tangent => (false, false),
+        };
+        FitReport {
+            patch,
+            stencil: StencilKind::from_rings(rings),
+            rows,
+            rank: info.rank,
+            condition: info.condition,
+            method: info.method,
+            fallback: None,
+            kappa_rho: None,
+            boundary,
+            capped,
+            degenerate_star,
+        }
+    }
+
+    /// The geometry fit at `v`. On success `ws` holds the final system: `ids`, `points` and
+    /// the pseudo-inverse of the patch's field basis.
+    pub(crate) fn fit(
+        &self,
+        v: VertexId,
+        ws: &mut Workspace<T>,
+    ) -> Result<(Patch<T>, FitReport), FitError> {
+        let Some(mesh) = self.mesh else {
+            return Err(FitError::Unfitted { vertex: v });
+        };
+        if mesh.topology().vertex_fan(v).is_empty() {
+            return Err(FitError::IsolatedVertex { vertex: v });
+        }
+        let scale = self.scale(v)?;
+        match self.domain {
+            Domain::Polar(polar) => self.fit_quadric(polar, v, scale, ws),
+            Domain::Rings(stencils) => self.fit_jet(mesh, stencils, v, scale, ws),
+            Domain::Tangent => Err(FitError::Unfitted { vertex: v }),
+        }
+    }
+
+    fn fit_quadric(
+        &self,
+        polar: &PolarCoordinates<T>,
+        v: VertexId,
+        scale: T,
+        ws: &mut Workspace<T>,
+    ) -> Result<(Patch<T>, FitReport), FitError> {
+        let basis = MonomialBasis::new(2, scale);
+        let n1 = polar.one_ring(v).len();
+        let mut fallback = None;
+        let rings = match self.options.stencil {
+            StencilPolicy::OneRing => 1,
+            StencilPolicy::Auto => {
+                if n1 < self.options.min_rows.max(1) {
+                    fallback = Some(Fallback::TooFewPoints {
+                        found: n1,
+                        required: self.options.min_rows,
+                    });
+                } else {
+                    self.load_polar(polar, v, n1, ws);
+                    self.design(scale, &basis, ws);
+                    let condition = ws.lsq.condition(5);
+                    if condition.is_nan() || condition > self.options.max_condition {
+                        fallback = Some(Fallback::IllConditioned { condition });
+                    }
+                }
+                if fallback.is_some() { 2 } else { 1 }
+            }
+            _ => 2,
+        };
+        let len = if rings == 1 {
+            n1
+        } else {
+            n1 + polar.two_ring(v).len()
+        };
+        self.load_polar(polar, v, len, ws);
+        self.design(scale, &basis, ws);
+        let info = self.solve(v, 5, ws)?;
+        quadric_pinv_unscale(&mut ws.lsq.pinv, scale);
+        let x = self.positions[v.index()];
+        let mut coeffs = [Vector3::zeros(); 6];
+        coeffs[0] = x;
+        for (p, w) in ws.lsq.pinv.chunks_exact(5).zip(&ws.ids) {
+            let d = self.positions[w.index()] - x;
+            for k in 0..5 {
+                coeffs[k + 1] += d * p[k];
+            }
+        }
+        if !coeffs.iter().all(|c| c.iter().all(|x| x.is_finite())) {
+            return Err(FitError::NonFinite { vertex: v });
+        }
+        let mut report = self.report(v, PatchKind::LogMapQuadric, rings, info, ws.ids.len());
+        report.fallback = fallback;
+        Ok((Patch::Quadric(Quadric::new(coeffs)), report))
+    }
+
+    /// The jet of `degree` on the stencil `ids` (loaded and solved into `ws`).
+    fn solve_jet(
+        &self,
+        v: VertexId,
+        frame: &TangentFrame<T>,
+        ids: &[VertexId],
+        degree: usize,
+        scale: T,
+        ws: &mut Workspace<T>,
+    ) -> Result<(HeightPatch<T>, LsqInfo), FitError> {
+        let basis = MonomialBasis::new(degree, scale);
+        let k = basis.len();
+        self.load_projected(frame, ids, ws);
+        self.design(scale, &basis, ws);
+        let info = self.solve(v, k, ws)?;
+        let mut c = [T::zero(); MAX_MONOMIALS];
+        for (p, z) in ws.lsq.pinv.chunks_exact(k).zip(&ws.heights) {
+            for q in 0..k {
+                c[q] += p[q] * *z;
+            }
+        }
+        if !c.iter().all(|x| x.is_finite()) {
+            return Err(FitError::NonFinite { vertex: v });
+        }
+        Ok((HeightPatch::new(frame.origin, frame.axes(), basis, c), info))
+    }
+
+    fn fit_jet(
+        &self,
+        mesh: &TriMesh<T>,
+        stencils: &RingStencils,
+        v: VertexId,
+        scale: T,
+        ws: &mut Workspace<T>,
+    ) -> Result<(Patch<T>, FitReport), FitError> {
+        let degree = match self.options.patch {
+            PatchKind::TangentJet { degree } => degree,
+            PatchKind::LogMapQuadric => 2,
+        };
+        let frame =
+            TangentFrame::at_vertex(mesh, v).ok_or(FitError::DegenerateStencil { vertex: v })?;
+        let rings = self.options.stencil.rings();
+        let ids = stencils.within(v, rings);
+        if degree <= 2 || !self.options.fallbacks {
+            let (patch, info) = self.solve_jet(v, &frame, ids, degree, scale, ws)?;
+            let report = self.report(v, PatchKind::TangentJet { degree }, rings, info, ids.len());
+            return Ok((Patch::Height(patch), report));
+        }
+        let low = stencils.within(v, 2.min(rings));
+        let fallback_to_low = |this: &Self, ws: &mut Workspace<T>, fallback, kappa_rho| {
+            let (patch, info) = this.solve_jet(v, &frame, low, 2, scale, ws)?;
+            let mut report = this.report(
+                v,
+                PatchKind::TangentJet { degree: 2 },
+                2.min(rings),
+                info,
+                low.len(),
+            );
+            report.fallback = Some(fallback);
+            report.kappa_rho = kappa_rho;
+            Ok((Patch::Height(patch), report))
+        };
+        if ids.len() < self.options.min_points {
+            let fb = Fallback::SmallStencil {
+                found: ids.len(),
+                required: self.options.min_points,
+            };
+            return fallback_to_low(self, ws, fb, None);
+        }
+        // Curvature extent: κ of the degree-2 jet on the 2-ring, ρ the stencil's largest
+        // projected radius.
+        let (low_patch, low_info) = self.solve_jet(v, &frame, low, 2, scale, ws)?;
+        let kappa = JetGeometry::try_new(&low_patch.jet(T::zero(), T::zero()))
+            .map(|g| {
+                let p = g.principal_curvatures();
+                p.k1.abs().max(p.k2.abs())
+            })
+            .map_err(|source| FitError::Operator { vertex: v, source })?;
+        let rho = ids.iter().fold(T::zero(), |r, &w| {
+            r.max(frame.project(&self.positions[w.index()]).norm())
+        });
+        let kappa_rho = to_f64(kappa * rho);
+        if kappa_rho > self.options.max_kappa_rho {
+            let mut report = self.report(
+                v,
+                PatchKind::TangentJet { degree: 2 },
+                2.min(rings),
+                low_info,
+                low.len(),
+            );
+            report.fallback = Some(Fallback::CurvedStencil { kappa_rho });
+            report.kappa_rho = Some(kappa_rho);
+            return Ok((Patch::Height(low_patch), report));
+        }
+        let (patch, info) = self.solve_jet(v, &frame, ids, degree, scale, ws)?;
+        let mut report = self.report(v, PatchKind::TangentJet { degree }, rings, info, ids.len());
+        report.kappa_rho = Some(kappa_rho);
+        Ok((Patch::Height(patch), report))
+    }
+
+    /// Rebuilds the final system of a fitted vertex (stencil `ids`, patch `patch`, the patch
+    /// kind of its report) into `ws`: the same arithmetic as [`fit`](Self::fit), so the same
+    /// pseudo-inverse bit for bit.
+    pub(crate) fn system(
+        &self,
+        v: VertexId,
+        ids: &[VertexId],
+        patch: &Patch<T>,
+        ws: &mut Workspace<T>,
+    ) -> Result<usize, FitError> {
+        let scale = self.scale(v)?;
+        match (patch, &self.domain) {
+            (Patch::Quadric(_), Domain::Polar(polar)) => {
+                self.load_polar(polar, v, ids.len(), ws);
+                self.design(scale, &MonomialBasis::new(2, scale), ws);
+                self.solve(v, 5, ws)?;
+                quadric_pinv_unscale(&mut ws.lsq.pinv, scale);
+                Ok(5)
+            }
+            (Patch::Height(h), _) => {
+                let frame = TangentFrame {
+                    origin: h.origin,
+                    e1: h.frame[0],
+                    e2: h.frame[1],
+                    normal: h.frame[2],
+                };
+                let k = h.basis.len();
+                self.load_projected(&frame, ids, ws);
+                self.design(scale, &h.basis, ws);
+                self.solve(v, k, ws)?;
+                Ok(k)
+            }
+            _ => Err(FitError::Unfitted { vertex: v }),
+        }
+    }
+}
+
+/// Quadric: coefficients of the unscaled monomials `(s, t, s², st, t²)` from those of
+/// `(s/r̃, t/r̃, …)`: divide by `r̃^(a+b)`.
+fn quadric_pinv_unscale<T: Real>(pinv: &mut [T], scale: T) {
+    let inv = T::one() / scale;
+    let inv2 = inv * inv;
+    for p in pinv.chunks_exact_mut(5) {
+        p[0] *= inv;
+        p[1] *= inv;
+        p[2] *= inv2;
+        p[3] *= inv2;
+        p[4] *= inv2;
+    }
 }

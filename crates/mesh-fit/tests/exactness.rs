@@ -1,233 +1,177 @@
-//! Exactness on the model class: quadratics are fitted exactly where the data determine them.
+//! Exactness on the model class: on irregular flat meshes in a plane of any orientation, every
+//! preset reproduces the plane, `jet4` every quartic field, `jet3` every cubic, the quadrics
+//! every quadratic, wherever the data determine the fit.
 
 use crate::for_each_real;
 use crate::support::exact_tol;
-use dg_core::{
-    AnalyticSurface, HeightFunction, JetGeometry, LocalField, LocalParametrization, Matrix2,
-    MongePatch, Real, Vector2, Vector3, lit, symmetric_eigen2, to_f64,
-};
+use dg_core::{Matrix3, Real, Vector3, lit, to_f64};
 use dg_mesh::{TriMesh, VertexId, generators};
-use mesh_fit::{FitOptions, MeshFit, StencilPolicy, fit_mesh_with, fit_vertex_quadric_with};
+use mesh_fit::{FitOptions, FitPreset, MeshFit, PatchKind, fit_mesh_with};
 
-/// A planar Delaunay mesh with one face split at its centroid (a valence-3 vertex) and one
-/// interior edge split at its midpoint (a valence-4 vertex), so both low valences occur.
-pub fn planar_with_low_valence<T: Real>() -> (TriMesh<T>, VertexId, VertexId) {
-    let base = generators::planar_delaunay::<T>(300, 11, lit(1.0), lit(1.0)).unwrap();
-    let mut pos = base.positions().to_vec();
-    let mut faces = base.faces().to_vec();
-    let topo = base.topology();
-    let interior_face = |faces: &[[u32; 3]], f: usize| {
-        faces[f]
-            .iter()
-            .all(|&v| !topo.is_boundary_vertex(VertexId(v)))
-    };
-    // Centroid split of the first face with interior vertices only.
-    let f0 = (0..faces.len())
-        .find(|&f| interior_face(&faces, f))
-        .unwrap();
-    let [a, b, c] = faces[f0];
-    let centre = (pos[a as usize] + pos[b as usize] + pos[c as usize]) / lit::<T>(3.0);
-    let v3 = pos.len() as u32;
-    pos.push(centre);
-    faces[f0] = [a, b, v3];
-    faces.push([b, c, v3]);
-    faces.push([c, a, v3]);
-    // Midpoint split of an interior edge of a face far from f0.
-    let f1 = (faces.len() / 2..faces.len())
-        .find(|&f| interior_face(&faces, f))
-        .unwrap();
-    let [p, q, r] = faces[f1];
-    let g = (0..faces.len())
-        .find(|&g| g != f1 && faces[g].contains(&p) && faces[g].contains(&q))
-        .unwrap();
-    let d = *faces[g].iter().find(|&&x| x != p && x != q).unwrap();
-    let v4 = pos.len() as u32;
-    pos.push((pos[p as usize] + pos[q as usize]) / lit::<T>(2.0));
-    faces[f1] = [p, v4, r];
-    faces.push([v4, q, r]);
-    faces[g] = [q, v4, d];
-    faces.push([v4, p, d]);
-    let mesh = TriMesh::try_new(pos, faces).unwrap();
-    assert_eq!(mesh.topology().vertex_fan(VertexId(v3)).len(), 3);
-    assert_eq!(mesh.topology().vertex_fan(VertexId(v4)).len(), 4);
-    (mesh, VertexId(v3), VertexId(v4))
+/// A polynomial `g(x, y) = Σ c x^a y^b` in plane coordinates.
+type Poly = Vec<(f64, i32, i32)>;
+
+fn poly_of_degree(degree: i32) -> Poly {
+    // Every monomial up to `degree`, with fixed irrational-looking coefficients.
+    let mut p = vec![(0.3, 0, 0)];
+    let mut c = 0.7;
+    for d in 1..=degree {
+        for b in 0..=d {
+            c = (c * 1.618 + 0.37) % 2.0 - 1.0;
+            p.push((c, d - b, b));
+        }
+    }
+    p
 }
 
-/// `f(x, y) = c0 + c1 x + c2 y + c3 x² + c4 xy + c5 y²`.
-pub fn quadratic<T: Real>(c: &[f64; 6], p: &Vector3<T>) -> T {
-    let (x, y) = (to_f64(p.x), to_f64(p.y));
-    lit(c[0] + c[1] * x + c[2] * y + c[3] * x * x + c[4] * x * y + c[5] * y * y)
+/// `(g, g_x, g_y, g_xx, g_xy, g_yy)` at `(x, y)`.
+fn eval(p: &Poly, x: f64, y: f64) -> [f64; 6] {
+    let pw = |v: f64, e: i32| if e < 0 { 0.0 } else { v.powi(e) };
+    let mut out = [0.0; 6];
+    for &(c, a, b) in p {
+        let (fa, fb) = (f64::from(a), f64::from(b));
+        out[0] += c * pw(x, a) * pw(y, b);
+        out[1] += c * fa * pw(x, a - 1) * pw(y, b);
+        out[2] += c * fb * pw(x, a) * pw(y, b - 1);
+        out[3] += c * fa * (fa - 1.0) * pw(x, a - 2) * pw(y, b);
+        out[4] += c * fa * fb * pw(x, a - 1) * pw(y, b - 1);
+        out[5] += c * fb * (fb - 1.0) * pw(x, a) * pw(y, b - 2);
+    }
+    out
 }
 
-/// Checks gradient, Hessian eigenvalues and Laplacian of the fitted field of `f` at every
-/// full-rank vertex against the exact values; returns how many vertices were checked.
-fn check_flat_field<T: Real>(mesh: &TriMesh<T>, fit: &MeshFit<T>, c: &[f64; 6]) -> usize {
-    let values: Vec<T> = mesh.positions().iter().map(|p| quadratic(c, p)).collect();
-    let ops = fit.vertex_field_operators(&values);
+/// An irregular planar Delaunay mesh of the unit square, moved by a rotation `r` and a
+/// translation (so the plane has a generic orientation); returns the mesh and `r`.
+fn tilted_plane<T: Real>(n: usize, seed: u64) -> (TriMesh<T>, Matrix3<f64>) {
+    let flat = generators::planar_delaunay::<f64>(n, seed, 1.0, 1.0).unwrap();
+    let r = *nalgebra::Rotation3::from_euler_angles(0.7, -0.4, 1.9).matrix();
+    let o = Vector3::new(0.3, -2.0, 1.1);
+    let positions = flat
+        .positions()
+        .iter()
+        .map(|p| (r * p + o).map(lit::<T>))
+        .collect();
+    (
+        TriMesh::try_new(positions, flat.faces().to_vec()).unwrap(),
+        r,
+    )
+}
+
+/// Checks the plane's geometry and the field operators of `g` at every vertex whose fit is of
+/// the preset's own degree with full rank; returns how many vertices were checked.
+fn check<T: Real>(
+    mesh: &TriMesh<T>,
+    fit: &MeshFit<T>,
+    r: &Matrix3<f64>,
+    g: &Poly,
+    degree: usize,
+) -> usize {
+    let o = Vector3::new(0.3, -2.0, 1.1);
+    let plane = |p: &Vector3<T>| r.transpose() * (p.map(to_f64) - o);
+    let values: Vec<T> = mesh
+        .positions()
+        .iter()
+        .map(|p| {
+            let q = plane(p);
+            lit(eval(g, q.x, q.y)[0])
+        })
+        .collect();
+    let ops = fit.vertex_field_operators(&values).unwrap();
     let h = to_f64(mesh.mean_edge_length());
-    let kappa = fit.summary().max_condition;
-    let hess = Matrix2::new(2.0 * c[3], c[4], c[4], 2.0 * c[5]);
-    let eig = symmetric_eigen2(&hess);
+    let normal = r * Vector3::z();
     let mut checked = 0;
-    for (i, p) in mesh.positions().iter().enumerate() {
-        let report = fit.reports()[i].as_ref().unwrap();
+    for i in 0..mesh.n_vertices() {
+        let v = VertexId(i as u32);
+        let report = fit.report(v).as_ref().unwrap();
+        let own_degree = match report.patch {
+            PatchKind::LogMapQuadric => 2,
+            PatchKind::TangentJet { degree } => degree,
+            _ => unreachable!(),
+        };
         if !report.is_full_rank() {
             continue;
         }
-        checked += 1;
-        let op = ops[i].as_ref().unwrap();
-        let (x, y) = (to_f64(p.x), to_f64(p.y));
-        let grad = [
-            c[1] + 2.0 * c[3] * x + c[4] * y,
-            c[2] + c[4] * x + 2.0 * c[5] * y,
-            0.0,
-        ];
-        let tol1 = exact_tol::<T>(kappa, 1.0 / h);
-        let tol2 = exact_tol::<T>(kappa, 1.0 / (h * h));
-        for k in 0..3 {
-            let e = (to_f64(op.gradient[k]) - grad[k]).abs();
-            assert!(
-                e <= tol1,
-                "vertex {i}: gradient[{k}] error {e:e} > {tol1:e}"
-            );
+        let kappa = report.condition;
+        let (tol1, tol2) = (
+            exact_tol::<T>(kappa, 1.0 / h),
+            exact_tol::<T>(kappa, 1.0 / (h * h)),
+        );
+        // The plane: K = H = 0, normal ± the plane's (oriented like the mesh).
+        let geo = fit.vertex_geometry(v).unwrap();
+        assert!(to_f64(geo.gaussian_curvature()).abs() <= tol2, "{v}: K");
+        assert!(to_f64(geo.mean_curvature()).abs() <= tol2, "{v}: H");
+        assert!(
+            (geo.normal().map(to_f64) - normal).norm() <= tol1,
+            "{v}: normal"
+        );
+        if own_degree < degree {
+            continue; // a fallback (small stencil near the boundary): lower model class
         }
-        let e = (to_f64(op.laplacian) - 2.0 * (c[3] + c[5])).abs();
-        assert!(e <= tol2, "vertex {i}: Laplacian error {e:e} > {tol2:e}");
-        let e = (to_f64(op.hessian_eigen.min) - eig.min).abs()
-            + (to_f64(op.hessian_eigen.max) - eig.max).abs();
+        checked += 1;
+        let q = plane(&mesh.position(v));
+        let [_, gx, gy, gxx, gxy, gyy] = eval(g, q.x, q.y);
+        let op = ops[i].as_ref().unwrap();
+        let grad = r * Vector3::new(gx, gy, 0.0);
+        let hess = r * Matrix3::new(gxx, gxy, 0.0, gxy, gyy, 0.0, 0.0, 0.0, 0.0) * r.transpose();
+        let scale = g.iter().map(|t| t.0.abs()).sum::<f64>();
         assert!(
-            e <= 2.0 * tol2,
-            "vertex {i}: Hessian eigenvalue error {e:e}"
-        );
-        // The geometry quadric of a planar mesh is the plane: K = H = 0, normal +z.
-        let g = fit.vertex_geometry(VertexId(i as u32)).unwrap();
-        let (k, hm) = (to_f64(g.gaussian_curvature()), to_f64(g.mean_curvature()));
-        assert!(
-            k.abs() <= tol2 && hm.abs() <= tol2,
-            "vertex {i}: K {k:e}, H {hm:e}"
+            (op.gradient.map(to_f64) - grad).norm() <= tol1 * scale,
+            "{v}: gradient {:?} vs {grad:?}",
+            op.gradient
         );
         assert!(
-            (to_f64(g.normal().z) - 1.0).abs() <= tol1,
-            "vertex {i}: normal"
+            (op.tangent_hessian.map(to_f64) - hess).norm() <= tol2 * scale,
+            "{v}: Hessian"
+        );
+        assert!(
+            (to_f64(op.laplacian) - (gxx + gyy)).abs() <= tol2 * scale,
+            "{v}: Laplacian {} vs {}",
+            op.laplacian,
+            gxx + gyy
         );
     }
     checked
 }
 
-const FIELD: [f64; 6] = [0.3, -1.2, 0.7, 1.5, -0.8, 0.4];
-
 for_each_real!(flat {
     #[test]
-    fn every_interior_vertex_is_exact_under_auto_and_two_ring() {
-        let (mesh, v3, v4) = planar_with_low_valence::<R>();
-        for policy in [StencilPolicy::Auto, StencilPolicy::TwoRing] {
-            let fit = fit_mesh_with(&mesh, &FitOptions::default().with_stencil(policy));
+    fn jet4_reproduces_quartics_and_jet3_cubics() {
+        let (mesh, r) = tilted_plane::<R>(400, 5);
+        for (preset, degree) in [(FitPreset::Jet4, 4), (FitPreset::Jet3, 3)] {
+            let fit = fit_mesh_with(&mesh, &preset.options()).unwrap();
+            assert_eq!(fit.summary().n_fallback_curved, 0, "a plane has κ = 0");
+            let checked = check(&mesh, &fit, &r, &poly_of_degree(degree as i32), degree);
+            // Every interior vertex away from the boundary has a full stencil.
+            assert!(checked >= mesh.n_vertices() / 2, "{preset}: {checked} checked");
+        }
+    }
+
+    #[test]
+    fn quadrics_reproduce_quadratics() {
+        let (mesh, r) = tilted_plane::<R>(300, 11);
+        for preset in [FitPreset::Quadric, FitPreset::Paper] {
+            let fit = fit_mesh_with(&mesh, &preset.options()).unwrap();
+            let checked = check(&mesh, &fit, &r, &poly_of_degree(2), 2);
+            assert!(checked >= mesh.n_vertices() / 2, "{preset}: {checked} checked");
+            // The paper's 1-ring is full rank at every interior vertex of valence ≥ 5.
             for i in 0..mesh.n_vertices() {
                 let v = VertexId(i as u32);
-                if !mesh.topology().is_boundary_vertex(v) {
-                    let r = fit.report(v).as_ref().unwrap();
-                    assert!(r.is_full_rank(), "{policy:?}: interior {v} has rank {}", r.rank);
-                }
-            }
-            let checked = check_flat_field(&mesh, &fit, &FIELD);
-            assert!(checked >= mesh.n_vertices() - mesh.topology().n_boundary_edges());
-            // The low-valence vertices went through the fallback under Auto.
-            if policy == StencilPolicy::Auto {
-                for v in [v3, v4] {
-                    let r = fit.report(v).as_ref().unwrap();
-                    assert!(r.fallback.is_some(), "{v}: {r:?}");
-                    assert_eq!(r.stencil, mesh_fit::StencilKind::TwoRing);
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn paper_one_ring_is_exact_at_valence_five_and_rank_deficient_below() {
-        let (mesh, v3, v4) = planar_with_low_valence::<R>();
-        let fit = fit_mesh_with(&mesh, &FitOptions::paper());
-        check_flat_field(&mesh, &fit, &FIELD);
-        for (v, rows) in [(v3, 3), (v4, 4)] {
-            let r = fit.report(v).as_ref().unwrap();
-            assert_eq!((r.rows, r.rank), (rows, rows));
-            assert_eq!(r.method, mesh_fit::PseudoInverseMethod::Svd);
-            assert!(fit.quadric(v).coeffs.iter().all(|c| c.iter().all(|x| x.is_finite())));
-        }
-        for i in 0..mesh.n_vertices() {
-            let v = VertexId(i as u32);
-            if !mesh.topology().is_boundary_vertex(v) && mesh.topology().vertex_fan(v).len() >= 5 {
-                assert!(fit.report(v).as_ref().unwrap().is_full_rank(), "{v}");
-            }
-        }
-    }
-
-    #[test]
-    fn monge_patch_over_a_planar_mesh_is_reproduced() {
-        // Fit on the flat mesh (isometric domain), then fit the lifted positions
-        // (x, y, h(x, y)) through the same C_i: the vector quadric is the graph patch itself.
-        let (mesh, _, _) = planar_with_low_valence::<R>();
-        let fit = fit_mesh_with(&mesh, &FitOptions::default());
-        let h = to_f64(mesh.mean_edge_length());
-        let kappa = fit.summary().max_condition;
-        let heights = [
-            HeightFunction::EllipticParaboloid { a: lit::<R>(0.9), b: lit(0.4) },
-            HeightFunction::HyperbolicParaboloid { a: lit::<R>(0.6), b: lit(1.1) },
-        ];
-        for height in heights {
-            let patch = MongePatch::new(Vector3::zeros(), height);
-            let lifted: Vec<Vector3<R>> =
-                mesh.positions().iter().map(|p| patch.point(p.x, p.y)).collect();
-            let quadrics = fit.fit_vector_field(&lifted);
-            let tol = exact_tol::<R>(kappa, 1.0 / (h * h));
-            for (i, p) in mesh.positions().iter().enumerate() {
-                if !fit.reports()[i].as_ref().unwrap().is_full_rank() {
-                    continue;
-                }
-                let g = JetGeometry::try_new(&quadrics[i].jet(0.0, 0.0)).unwrap();
-                let (k, hm) = (g.gaussian_curvature(), g.mean_curvature());
-                let ek = to_f64(k - patch.exact_gaussian_curvature(p.x, p.y)).abs();
-                let eh = to_f64(hm - patch.exact_mean_curvature(p.x, p.y)).abs();
-                let en = to_f64((g.normal() - patch.exact_normal(p.x, p.y)).norm());
-                assert!(ek <= tol && eh <= tol && en <= tol, "vertex {i}: {ek:e} {eh:e} {en:e}");
-                // Points of the fitted patch lie on the surface: z = h(x, y).
-                for (s, t) in [(0.01, 0.02), (-0.03, 0.01)] {
-                    let q = quadrics[i].eval(lit(s), lit(t));
-                    let e = to_f64(q.z - patch.point(q.x, q.y).z).abs();
-                    assert!(e <= tol, "vertex {i}: off the surface by {e:e}");
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn domain_quadratics_are_reproduced_on_a_curved_irregular_mesh() {
-        // On any mesh the least-squares fit reproduces values that are quadratic in the
-        // domain coordinates of the stencil.
-        let mesh = generators::torus_with::<R>(
-            lit(1.0), lit(0.4), 40, 16, &generators::Jitter::new(0.3, 5)).unwrap();
-        let polar = dg_mesh::polar::PolarCoordinates::compute(&mesh);
-        let q = dg_core::QuadraticField::new(
-            [0.0, 0.5, -1.0, 2.0, 0.7, -1.3].map(lit::<R>));
-        for options in [FitOptions::default(), FitOptions::paper(),
-                        FitOptions::default().with_stencil(StencilPolicy::Auto)] {
-            for i in (0..mesh.n_vertices()).step_by(37) {
-                let fit = fit_vertex_quadric_with(&mesh, &polar, VertexId(i as u32), &options)
-                    .unwrap();
-                if !fit.report.is_full_rank() {
-                    continue;
-                }
-                let mut values = vec![0.0 as R; mesh.n_vertices()];
-                for (w, u) in fit.stencil.iter().zip(&fit.domain) {
-                    values[w.index()] = q.value(u.x, u.y);
-                }
-                let got = fit.fit_field(&values);
-                let r = fit.domain.iter().fold(0.0f64, |m, u: &Vector2<R>| m.max(to_f64(u.norm())));
-                let tol = exact_tol::<R>(fit.report.condition, 1.0 / (r * r));
-                for k in 0..6 {
-                    let e = to_f64(got.coeffs[k] - q.coeffs[k]).abs();
-                    assert!(e <= tol, "vertex {i}, coefficient {k}: {e:e} > {tol:e}");
+                let topo = mesh.topology();
+                if !topo.is_boundary_vertex(v) && topo.vertex_fan(v).len() >= 5 {
+                    assert!(fit.report(v).as_ref().unwrap().is_full_rank(), "{preset}: {v}");
                 }
             }
         }
     }
 });
+
+/// The test above can fail: a cubic fit of a quartic field has a visible error (f64, where
+/// the tolerance is tight enough to see it).
+#[test]
+fn a_jet_of_lower_degree_is_not_exact_on_a_quartic() {
+    // The test above can fail: a cubic fit of a quartic field has a visible error.
+    let (mesh, r) = tilted_plane::<f64>(400, 5);
+    let fit = fit_mesh_with(&mesh, &FitOptions::jet3()).unwrap();
+    let result = std::panic::catch_unwind(|| check(&mesh, &fit, &r, &poly_of_degree(4), 3));
+    assert!(result.is_err());
+}

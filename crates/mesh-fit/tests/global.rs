@@ -1,67 +1,58 @@
-//! Global = local, parallel = sequential, invariance, robustness.
+//! The global form and the API contract: `M f` equals the per-vertex fits, determinism for
+//! every parallelism, length errors instead of panics, scale invariance and no NaN at 1e±100.
 
 use crate::for_each_real;
-use crate::support::exact_tol;
-use dg_core::{Matrix3, Real, Vector3, lit, to_f64};
+use dg_core::{Parallelism, Real, lit, to_f64};
 use dg_mesh::{TriMesh, VertexId, generators};
-use mesh_fit::{
-    FitError, FitOptions, StencilPolicy, fit_mesh, fit_mesh_sequential_with, fit_mesh_with,
-    sparse_mul_vec,
-};
+use mesh_fit::{FitError, FitOptions, FitPreset, fit_mesh_with, sparse_mul_vec};
 
-fn jittered_torus<T: Real>() -> TriMesh<T> {
-    generators::torus_with::<T>(lit(1.0), lit(0.4), 48, 20, &generators::Jitter::new(0.3, 4))
+fn test_mesh<T: Real>() -> TriMesh<T> {
+    generators::torus_with::<T>(T::one(), lit(0.4), 30, 14, &generators::Jitter::new(0.3, 3))
         .unwrap()
 }
 
 for_each_real!(global {
     #[test]
-    fn fitting_matrix_equals_the_per_vertex_fits() {
-        let mesh = jittered_torus::<R>();
-        for options in [FitOptions::default(), FitOptions::paper(), FitOptions::default().with_stencil(StencilPolicy::Auto)] {
-            let fit = fit_mesh_with(&mesh, &options);
+    fn fitting_matrix_equals_the_field_fits() {
+        let mesh = test_mesh::<R>();
+        let values: Vec<R> = mesh.positions().iter().map(|p| p.x * p.z + p.y).collect();
+        for preset in FitPreset::ALL {
+            let fit = fit_mesh_with(&mesh, &preset.options()).unwrap();
+            let k = fit.n_coefficients();
             let m = fit.fitting_matrix();
-            let n = mesh.n_vertices();
-            assert_eq!(m.shape(), (5 * n, n));
-            let h = to_f64(mesh.mean_edge_length());
-            let tol = exact_tol::<R>(fit.summary().max_condition, 1.0 / (h * h));
-            let f: Vec<R> = mesh.positions().iter().map(|p| p.x * p.y + p.z.sin()).collect();
-            let mf = sparse_mul_vec(&m, &f);
-            let fields = fit.fit_field(&f);
-            for k in 0..3 {
-                let coord: Vec<R> = mesh.positions().iter().map(|p| p[k]).collect();
-                let mx = sparse_mul_vec(&m, &coord);
-                for i in 0..n {
-                    for c in 0..5 {
-                        let e = to_f64(mx[5 * i + c] - fit.quadrics()[i].coeffs[c + 1][k]).abs();
-                        assert!(e <= tol, "vertex {i}: geometry coefficient {c} of axis {k}: {e:e}");
-                    }
+            assert_eq!(m.shape(), (k * mesh.n_vertices(), mesh.n_vertices()));
+            let mf = sparse_mul_vec(&m, &values).unwrap();
+            let fields = fit.fit_field(&values).unwrap();
+            let scale = values.iter().fold(0.0f64, |a, v| a.max(to_f64(*v).abs()));
+            for (i, f) in fields.iter().enumerate() {
+                let kappa = fit.report(VertexId(i as u32)).as_ref().unwrap().condition;
+                let tol = crate::support::exact_tol::<R>(kappa, scale * 10.0);
+                for q in 0..k {
+                    let expected = if q < f.basis.len() { to_f64(f.coeffs[q]) } else { 0.0 };
+                    let got = to_f64(mf[k * i + q]);
+                    assert!((got - expected).abs() <= tol, "{preset} v{i} c{q}: {got} vs {expected}");
                 }
             }
-            for i in 0..n {
-                for c in 0..5 {
-                    let e = to_f64(mf[5 * i + c] - fields[i].coeffs[c + 1]).abs();
-                    assert!(e <= tol, "vertex {i}: field coefficient {c}: {e:e}");
-                }
-            }
-            // Fitting the positions as a vector field gives the geometry quadrics bit for bit.
-            assert_eq!(fit.fit_vector_field(mesh.positions()), fit.quadrics());
+            // Rows of every vertex sum to zero (a constant field has zero coefficients).
+            let ones = vec![R::from(1u8); mesh.n_vertices()];
+            let m1 = sparse_mul_vec(&m, &ones).unwrap();
+            assert!(m1.iter().all(|x| to_f64(*x).abs() <= 1e-3), "{preset}");
         }
     }
 
     #[test]
     fn parallel_equals_sequential_bit_for_bit() {
-        let mesh = generators::icosphere_with::<R>(4, lit(1.0), &generators::Jitter::new(0.3, 8)).unwrap();
-        for options in [FitOptions::default(), FitOptions::paper()] {
-            let par = fit_mesh_with(&mesh, &options);
-            let seq = fit_mesh_sequential_with(&mesh, &options);
-            assert_eq!(par.quadrics(), seq.quadrics());
+        let mesh = test_mesh::<R>();
+        let values: Vec<R> = mesh.positions().iter().map(|p| p.x - p.z * p.z).collect();
+        for preset in FitPreset::ALL {
+            let par = fit_mesh_with(&mesh, &preset.options()).unwrap();
+            let seq = fit_mesh_with(&mesh, &preset.options().with_parallelism(Parallelism::Sequential)).unwrap();
+            assert_eq!(par.patches(), seq.patches(), "{preset}");
             assert_eq!(par.reports(), seq.reports());
-            for i in 0..mesh.n_vertices() {
-                let v = VertexId(i as u32);
-                assert_eq!(par.stencil(v), seq.stencil(v));
-                assert_eq!(par.coefficients(v), seq.coefficients(v));
+            for i in 0..mesh.n_vertices() as u32 {
+                assert_eq!(par.stencil(VertexId(i)), seq.stencil(VertexId(i)));
             }
+            assert_eq!(par.fit_field(&values).unwrap(), seq.fit_field(&values).unwrap());
             assert_eq!(par.fitting_matrix(), seq.fitting_matrix());
             assert_eq!(par.laplacian_matrix().matrix, seq.laplacian_matrix().matrix);
             assert_eq!(par.gradient_matrix().matrix, seq.gradient_matrix().matrix);
@@ -69,108 +60,64 @@ for_each_real!(global {
     }
 
     #[test]
-    fn curvatures_are_invariant_under_rigid_motion_and_scale() {
-        let mesh = jittered_torus::<R>();
-        let rotation: Matrix3<R> = *nalgebra::Rotation3::from_euler_angles(0.3, -1.1, 2.0).matrix();
-        let translation = Vector3::new(lit::<R>(0.5), lit(-2.0), lit(1.0));
-        let lambda = 2.5;
-        let moved: Vec<Vector3<R>> = mesh
-            .positions()
-            .iter()
-            .map(|p| rotation * p * lit::<R>(lambda) + translation)
-            .collect();
-        let moved = mesh.try_with_positions(moved).unwrap();
-        let (a, b) = (fit_mesh(&mesh), fit_mesh(&moved));
-        let h = to_f64(mesh.mean_edge_length());
-        // Coordinates carry round-off ε·|x|; curvature is a second difference over h.
-        let size = 4.0 * lambda;
-        let tol = exact_tol::<R>(a.summary().max_condition, (size / (lambda * h)).powi(2));
-        let (ca, cb) = (a.vertex_curvatures(), b.vertex_curvatures());
-        let (na, nb) = (a.vertex_normals(), b.vertex_normals());
-        for i in 0..mesh.n_vertices() {
-            let (x, y) = (ca[i].as_ref().unwrap(), cb[i].as_ref().unwrap());
-            let rel = |p: R, q: R, power: i32| {
-                let p = to_f64(p) / lambda.powi(power);
-                (p - to_f64(q)).abs() / p.abs().max(1.0)
-            };
-            assert!(rel(x.gaussian, y.gaussian, 2) <= tol, "vertex {i}: K");
-            assert!(rel(x.mean, y.mean, 1) <= tol, "vertex {i}: H");
-            assert!(rel(x.principal.k1, y.principal.k1, 1) <= tol, "vertex {i}: k1");
-            let n = rotation * na[i].as_ref().unwrap();
-            assert!(to_f64((n - nb[i].as_ref().unwrap()).norm()) <= tol, "vertex {i}: normal");
+    fn wrong_lengths_are_errors() {
+        let mesh = test_mesh::<R>();
+        let fit = fit_mesh_with(&mesh, &FitOptions::jet4()).unwrap();
+        let short = vec![R::from(1u8); 3];
+        assert!(matches!(fit.fit_field(&short), Err(FitError::LengthMismatch { found: 3, .. })));
+        assert!(matches!(fit.vertex_field_operators(&short), Err(FitError::LengthMismatch { .. })));
+        assert!(fit.laplacian_matrix().apply(&short).is_err());
+        assert!(sparse_mul_vec(&fit.fitting_matrix(), &short).is_err());
+        assert!(matches!(
+            fit_mesh_with(&mesh, &FitOptions::quadric().with_stencil(mesh_fit::StencilPolicy::ThreeRing)),
+            Err(FitError::InvalidOptions { .. })
+        ));
+        assert!("nope".parse::<FitPreset>().is_err());
+    }
+
+    #[test]
+    fn scaling_the_mesh_scales_curvature_and_never_gives_nan() {
+        let mesh = generators::icosphere_with::<R>(3, R::from(1u8), &generators::Jitter::new(0.3, 1)).unwrap();
+        let exponent = if core::mem::size_of::<R>() == 8 { 100 } else { 15 };
+        for preset in FitPreset::ALL {
+            let base = fit_mesh_with(&mesh, &preset.options()).unwrap().vertex_curvatures();
+            for lambda in [10f64.powi(exponent), 10f64.powi(-exponent)] {
+                let l = lit::<R>(lambda);
+                let scaled = mesh.try_with_positions(mesh.positions().iter().map(|p| p * l).collect()).unwrap();
+                let c = fit_mesh_with(&scaled, &preset.options()).unwrap().vertex_curvatures();
+                assert!(c.failed.is_empty(), "{preset} at {lambda:e}");
+                for i in 0..mesh.n_vertices() {
+                    let (a, b) = (to_f64(c.mean[i]) * lambda, to_f64(base.mean[i]));
+                    assert!(a.is_finite());
+                    assert!((a - b).abs() <= 1e3 * to_f64(dg_core::epsilon::<R>()) * b.abs().max(1.0),
+                            "{preset} at {lambda:e}, v{i}: {a} vs {b}");
+                }
+            }
         }
     }
 
     #[test]
-    fn gradient_matrix_is_tangent_and_exact_for_linear_fields_on_a_plane() {
-        let mesh = generators::planar_delaunay::<R>(200, 3, lit(1.0), lit(1.0)).unwrap();
-        let fit = fit_mesh(&mesh);
-        let grad = fit.gradient_matrix();
-        assert!(grad.undefined.is_empty());
-        let f: Vec<R> = mesh.positions().iter().map(|p| p.x * lit::<R>(2.0) - p.y * lit::<R>(0.5)).collect();
-        let g = sparse_mul_vec(&grad.matrix, &f);
-        let h = to_f64(mesh.mean_edge_length());
-        let tol = exact_tol::<R>(fit.summary().max_condition, 1.0 / h);
-        for i in 0..mesh.n_vertices() {
-            if !fit.reports()[i].as_ref().unwrap().is_full_rank() {
-                continue;
+    fn failed_and_isolated_vertices_are_reported_not_nan() {
+        // A tetrahedron plus an isolated vertex.
+        let v = |x: f64, y: f64, z: f64| dg_core::Vector3::new(lit::<R>(x), lit(y), lit(z));
+        let mesh = TriMesh::try_new(
+            vec![v(0., 0., 0.), v(1., 0., 0.), v(0., 1., 0.), v(0., 0., 1.), v(5., 5., 5.)],
+            vec![[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
+        ).unwrap();
+        for preset in FitPreset::ALL {
+            let fit = fit_mesh_with(&mesh, &preset.options()).unwrap();
+            assert!(matches!(fit.report(VertexId(4)), Err(FitError::IsolatedVertex { .. })));
+            assert_eq!(fit.failed_vertices(), vec![VertexId(4)]);
+            let c = fit.vertex_curvatures();
+            assert!(c.failed.contains(&VertexId(4)));
+            assert!(c.mean[4].is_nan());
+            // The tetrahedron's corners have fewer points than jet4 needs: reported fallback.
+            if preset == FitPreset::Jet4 {
+                assert_eq!(fit.summary().n_fallback_small_stencil, 4);
             }
-            let e = (to_f64(g[3 * i]) - 2.0).abs() + (to_f64(g[3 * i + 1]) + 0.5).abs() + to_f64(g[3 * i + 2]).abs();
-            assert!(e <= tol, "vertex {i}: gradient error {e:e}");
+            let m = fit.fitting_matrix();
+            let k = fit.n_coefficients();
+            assert!(m.outer_view(k * 4).is_none_or(|row| row.nnz() == 0));
         }
-    }
-
-    #[test]
-    fn degenerate_inputs_give_errors_or_finite_quadrics() {
-        // An isolated vertex, a lone triangle, and a zero-length edge.
-        let p = |x: f64, y: f64, z: f64| Vector3::new(lit::<R>(x), lit(y), lit(z));
-        let positions = vec![p(0.0, 0.0, 0.0), p(1.0, 0.0, 0.0), p(0.0, 1.0, 0.0), p(5.0, 5.0, 5.0)];
-        let mesh = TriMesh::try_new(positions, vec![[0, 1, 2]]).unwrap();
-        for options in [FitOptions::default(), FitOptions::paper(), FitOptions::default().with_stencil(StencilPolicy::Auto)] {
-            let fit = fit_mesh_with(&mesh, &options);
-            assert_eq!(fit.report(VertexId(3)), &Err(FitError::IsolatedVertex { vertex: VertexId(3) }));
-            assert!(matches!(fit.vertex_geometry(VertexId(3)), Err(FitError::Unfitted { .. })));
-            for i in 0..3 {
-                let r = fit.report(VertexId(i)).as_ref().unwrap();
-                assert!(r.rank <= 2 && r.boundary);
-            }
-            for q in fit.quadrics() {
-                assert!(q.coeffs.iter().all(|c| c.iter().all(|x| x.is_finite())));
-            }
-            let lap = fit.laplacian_matrix();
-            assert!(lap.undefined.contains(&VertexId(3)));
-            assert!(lap.matrix.data().iter().all(|x| x.is_finite()));
-        }
-        // Two vertices at the same place: the stencil of the pair is degenerate but finite.
-        let positions = vec![p(0.0, 0.0, 0.0), p(1.0, 0.0, 0.0), p(0.0, 1.0, 0.0), p(0.0, 0.0, 0.0)];
-        let mesh = TriMesh::try_new(positions, vec![[0, 1, 2], [0, 2, 3]]).unwrap();
-        let fit = fit_mesh(&mesh);
-        for (i, r) in fit.reports().iter().enumerate() {
-            if r.is_ok() {
-                assert!(fit.quadrics()[i].coeffs.iter().all(|c| c.iter().all(|x| x.is_finite())));
-            }
-        }
-        assert!(fit.fitting_matrix().data().iter().all(|x| x.is_finite()));
     }
 });
-
-#[test]
-fn non_finite_field_values_are_reported_not_returned() {
-    let mesh = generators::icosphere::<f64>(2, 1.0).unwrap();
-    let fit = fit_mesh(&mesh);
-    let mut values: Vec<f64> = mesh.positions().iter().map(|p| p.z).collect();
-    values[7] = f64::NAN;
-    let ops = fit.vertex_field_operators(&values);
-    assert!(matches!(ops[7], Err(FitError::NonFinite { .. })));
-    for (i, op) in ops.iter().enumerate() {
-        match op {
-            Ok(op) => assert!(
-                op.laplacian.is_finite() && op.gradient.iter().all(|x| x.is_finite()),
-                "vertex {i}"
-            ),
-            Err(e) => assert!(matches!(e, FitError::NonFinite { .. }), "vertex {i}: {e}"),
-        }
-    }
-    // The vertices away from vertex 7 are unaffected.
-    assert!(ops.iter().filter(|o| o.is_ok()).count() > mesh.n_vertices() / 2);
-}

@@ -11,7 +11,7 @@ use mesh_fit::{FitOptions, fit_mesh, fit_mesh_with, solve_poisson, sparse_mul_ve
 fn harmonic_error<T: Real>(mesh: &TriMesh<T>, lap: &sprs::CsMat<T>, l: u32, radius: f64) -> f64 {
     let (y, _) = Polynomial3::<T>::harmonic_re_im(l);
     let values: Vec<T> = mesh.positions().iter().map(|p| y.value(p)).collect();
-    let ly = sparse_mul_vec(lap, &values);
+    let ly = sparse_mul_vec(lap, &values).unwrap();
     let lambda = f64::from(l * (l + 1)) / (radius * radius);
     let scale = values.iter().fold(0.0f64, |m, v| m.max(to_f64(*v).abs()));
     let err = ly.iter().zip(&values).fold(0.0f64, |m, (a, b)| {
@@ -30,7 +30,7 @@ for_each_real!(harmonics {
             let finest = if core::mem::size_of::<R>() == 4 { 4 } else { 5 };
             for level in 2..=finest {
                 let mesh = generators::icosphere::<R>(level, lit(radius)).unwrap();
-                let lap = fit_mesh(&mesh).laplacian_matrix();
+                let lap = fit_mesh(&mesh).unwrap().laplacian_matrix();
                 assert!(lap.undefined.is_empty());
                 h.push(to_f64(mesh.mean_edge_length()));
                 e.push(harmonic_error(&mesh, &lap.matrix, l, radius));
@@ -49,20 +49,20 @@ for_each_real!(harmonics {
     #[test]
     fn rows_sum_to_zero_and_poisson_recovers_the_field() {
         let mesh = generators::icosphere_with::<R>(3, lit(1.0), &generators::Jitter::new(0.3, 2)).unwrap();
-        let fit = fit_mesh(&mesh);
+        let fit = fit_mesh(&mesh).unwrap();
         let lap = fit.laplacian_matrix().matrix;
         let n = mesh.n_vertices();
         let kappa = fit.summary().max_condition;
         let h = to_f64(mesh.mean_edge_length());
         // Δ1 = 0.
         let ones = vec![lit::<R>(1.0); n];
-        for (i, v) in sparse_mul_vec(&lap, &ones).iter().enumerate() {
+        for (i, v) in sparse_mul_vec(&lap, &ones).unwrap().iter().enumerate() {
             assert!(to_f64(*v).abs() <= exact_tol::<R>(kappa, 1.0 / (h * h)), "row {i} sums to {v}");
         }
         // Solving L u = L f with mean(u) = 0 gives f − mean(f) back (discrete exactness).
         let (y, _) = Polynomial3::<R>::harmonic_re_im(2);
         let f: Vec<R> = mesh.positions().iter().map(|p| y.value(p) + lit::<R>(0.25) * p.z).collect();
-        let b = sparse_mul_vec(&lap, &f);
+        let b = sparse_mul_vec(&lap, &f).unwrap();
         let (u, lambda) = solve_poisson(&lap, &b, &ones).unwrap();
         let mean = f.iter().map(|x| to_f64(*x)).sum::<f64>() / n as f64;
         // The solve is in f64; its error is the conditioning of L times the data round-off.
@@ -89,13 +89,14 @@ fn more_accurate_than_cotan_on_icosphere_l2() {
         tri.add_triplet(r[0] as usize, r[1] as usize, r[2] / mass[r[0] as usize]);
     }
     let cotan: sprs::CsMat<f64> = tri.to_csr();
-    let ours = fit_mesh(&mesh).laplacian_matrix().matrix;
+    let ours = fit_mesh(&mesh).unwrap().laplacian_matrix().matrix;
     for l in 1..=4 {
         let (e_ours, e_cot) = (
             harmonic_error(&mesh, &ours, l, 1.0),
             harmonic_error(&mesh, &cotan, l, 1.0),
         );
         let paper = fit_mesh_with(&mesh, &FitOptions::paper())
+            .unwrap()
             .laplacian_matrix()
             .matrix;
         let e_paper = harmonic_error(&mesh, &paper, l, 1.0);
@@ -117,10 +118,13 @@ fn more_accurate_than_cotan_on_icosphere_l2() {
 #[test]
 fn position_laplacian_is_minus_two_h_n() {
     let mesh = generators::icosphere::<f64>(4, 1.0).unwrap();
-    let lap = fit_mesh(&mesh).laplacian_matrix().matrix;
+    let lap = fit_mesh(&mesh).unwrap().laplacian_matrix().matrix;
     let coords: [Vec<f64>; 3] =
         std::array::from_fn(|k| mesh.positions().iter().map(|p| p[k]).collect());
-    let l: Vec<Vec<f64>> = coords.iter().map(|c| sparse_mul_vec(&lap, c)).collect();
+    let l: Vec<Vec<f64>> = coords
+        .iter()
+        .map(|c| sparse_mul_vec(&lap, c).unwrap())
+        .collect();
     for (i, p) in mesh.positions().iter().enumerate() {
         let lx = Vector3::new(l[0][i], l[1][i], l[2][i]);
         // Δx = −2 H n with H = 1, n = p on the unit sphere.
@@ -134,10 +138,10 @@ fn sparse_gradient_converges_on_the_sphere() {
     let (mut h, mut e) = (vec![], vec![]);
     for level in 2..=5 {
         let mesh = generators::icosphere::<f64>(level, 1.0).unwrap();
-        let grad = fit_mesh(&mesh).gradient_matrix();
+        let grad = fit_mesh(&mesh).unwrap().gradient_matrix();
         assert!(grad.undefined.is_empty());
         let z: Vec<f64> = mesh.positions().iter().map(|p| p.z).collect();
-        let g = sparse_mul_vec(&grad.matrix, &z);
+        let g = sparse_mul_vec(&grad.matrix, &z).unwrap();
         let mut err = 0.0f64;
         for (i, p) in mesh.positions().iter().enumerate() {
             let exact = Vector3::z() - p * p.z;

@@ -6,8 +6,7 @@ use dg_cli::render::font::{cap_height, draw_text, text_width};
 use dg_cli::render::{Glyph, GlyphShape, Image, Scene, Values, WHITE};
 use dg_core::{FieldOperators, Vector3};
 use mesh_blend::{
-    Execution, PointEvaluation, PoissonOptions, PoissonTarget, poisson_disk_samples,
-    reconstruct_mesh,
+    PointEvaluation, PoissonOptions, PoissonTarget, poisson_disk_samples, reconstruct_mesh,
 };
 
 use super::Globals;
@@ -136,8 +135,8 @@ pub fn draw(fitted: &Fitted, spec: &DrawSpec, globals: Globals) -> Result<Drawin
         });
     }
     let eval = fitted.evaluator(spec.method)?;
-    let field = spec.field.map(|v| fitted.field(v));
-    let fields: Vec<&[dg_core::QuadraticField<f64>]> = field.iter().map(Vec::as_slice).collect();
+    let field = spec.field.map(|v| fitted.field(v)).transpose()?;
+    let fields: Vec<&[dg_core::PolynomialField<f64>]> = field.iter().map(Vec::as_slice).collect();
     let rec = Progress::spin(globals, "tessellating", || {
         reconstruct_mesh(&eval, spec.subdivisions)
     })
@@ -149,7 +148,7 @@ pub fn draw(fitted: &Fitted, spec: &DrawSpec, globals: Globals) -> Result<Drawin
     };
     if let Some(scalar) = spec.scalar {
         let evaluations = Progress::spin(globals, "evaluating", || {
-            eval.evaluate_batch(&rec.samples, &fields, Execution::Parallel)
+            eval.evaluate_batch(&rec.samples, &fields, dg_core::Parallelism::Rayon)
         })?;
         let values: Vec<f64> = evaluations
             .iter()
@@ -166,11 +165,11 @@ pub fn draw(fitted: &Fitted, spec: &DrawSpec, globals: Globals) -> Result<Drawin
         };
         let samples =
             poisson_disk_samples(fitted.mesh, &options).context("cannot place the glyphs")?;
-        let gf: Vec<&[dg_core::QuadraticField<f64>]> = match kind {
+        let gf: Vec<&[dg_core::PolynomialField<f64>]> = match kind {
             GlyphKind::Metric => Vec::new(),
             GlyphKind::Gradient => fields.clone(),
         };
-        let evaluations = eval.evaluate_batch(&samples.points, &gf, Execution::Parallel)?;
+        let evaluations = eval.evaluate_batch(&samples.points, &gf, dg_core::Parallelism::Rayon)?;
         let ok: Vec<&PointEvaluation<f64>> = evaluations.iter().flatten().collect();
         let length = 0.45 * samples.radius;
         drawing.glyphs = match kind {

@@ -6,10 +6,10 @@ use std::path::Path;
 
 use anyhow::{Context, Result};
 use dg_cli::input::Sample;
-use dg_core::{FieldOperators, QuadraticField};
+use dg_core::{FieldOperators, PolynomialField};
 use dg_mesh::{FaceId, SurfacePoint, TriMesh, VertexId};
 use mesh_blend::{
-    BlendError, Execution, FaceCorners, Method as BlendMethod, PointEvaluation, SurfaceEvaluator,
+    BlendError, FaceCorners, Method as BlendMethod, PointEvaluation, SurfaceEvaluator,
 };
 use mesh_fit::{FitError, MeshFit, fit_mesh};
 
@@ -62,8 +62,9 @@ impl<'m> Fitted<'m> {
     /// # Errors
     /// If the corner table cannot be built from the fit's polar coordinates.
     pub fn new(mesh: &'m TriMesh<f64>, globals: Globals) -> Result<Self> {
-        let fit = Progress::spin(globals, "fitting vertex quadrics", || fit_mesh(mesh));
-        let corners = FaceCorners::from_polar(mesh, fit.polar())
+        let fit = Progress::spin(globals, "fitting vertex patches", || fit_mesh(mesh))
+            .context("cannot fit the vertex patches")?;
+        let corners = FaceCorners::from_patches(mesh, fit.patches(), fit.polar())
             .context("cannot build the corner coordinates of the blending step")?;
         let summary = fit.summary();
         if summary.n_failed > 0 && !globals.quiet {
@@ -85,14 +86,17 @@ impl<'m> Fitted<'m> {
         Ok(SurfaceEvaluator::try_new(
             self.mesh,
             &self.corners,
-            self.fit.quadrics(),
+            self.fit.patches(),
             method.into(),
         )?)
     }
 
     /// Fits a field given by vertex values.
-    pub fn field(&self, values: &[f64]) -> Vec<QuadraticField<f64>> {
-        self.fit.fit_field(values)
+    ///
+    /// # Errors
+    /// If `values` does not have one entry per vertex.
+    pub fn field(&self, values: &[f64]) -> Result<Vec<PolynomialField<f64>>> {
+        Ok(self.fit.fit_field(values)?)
     }
 
     /// Geometry and the operators of `fields` at `points`, one result per point.
@@ -100,12 +104,12 @@ impl<'m> Fitted<'m> {
         &self,
         method: Method,
         points: &[SurfacePoint<f64>],
-        fields: &[&[QuadraticField<f64>]],
+        fields: &[&[PolynomialField<f64>]],
         globals: Globals,
     ) -> Result<Vec<Result<PointEvaluation<f64>, BlendError>>> {
         let eval = self.evaluator(method)?;
         let out = Progress::spin(globals, "evaluating", || {
-            eval.evaluate_batch(points, fields, Execution::Parallel)
+            eval.evaluate_batch(points, fields, dg_core::Parallelism::Rayon)
         })?;
         Ok(out)
     }
@@ -292,15 +296,23 @@ fn field_row(position: [f64; 3], f: &FieldOperators<f64>) -> Vec<f64> {
 /// Field operators at every vertex from the vertex field quadric.
 pub fn vertex_field(fitted: &Fitted, values: &[f64]) -> Table {
     let n = fitted.mesh.n_vertices();
-    let ops = fitted.fit.vertex_field_operators(values);
     let mut table = Table::new(FIELD_COLUMNS.len(), n);
-    for (i, op) in ops.iter().enumerate() {
-        let v = VertexId(i as u32);
-        let row = op
-            .as_ref()
-            .map(|f| field_row(arr(&fitted.mesh.position(v)), f))
-            .map_err(ToString::to_string);
-        table.push(row, || format!("vertex {i}"));
+    match fitted.fit.vertex_field_operators(values) {
+        Ok(ops) => {
+            for (i, op) in ops.iter().enumerate() {
+                let v = VertexId(i as u32);
+                let row = op
+                    .as_ref()
+                    .map(|f| field_row(arr(&fitted.mesh.position(v)), f))
+                    .map_err(ToString::to_string);
+                table.push(row, || format!("vertex {i}"));
+            }
+        }
+        Err(e) => {
+            for i in 0..n {
+                table.push(Err(e.to_string()), || format!("vertex {i}"));
+            }
+        }
     }
     table
 }

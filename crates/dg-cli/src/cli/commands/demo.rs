@@ -23,7 +23,7 @@ use dg_geodesic::{GeodesicSolver, GeodesicSource};
 use dg_mesh::generators::{self, Jitter};
 use dg_mesh::io::{WriteOptions, write_mesh};
 use dg_mesh::{TriMesh, VertexId};
-use mesh_blend::{Execution, PointEvaluation, PoissonOptions, PoissonTarget, poisson_disk_samples};
+use mesh_blend::{PointEvaluation, PoissonOptions, PoissonTarget, poisson_disk_samples};
 
 use crate::cli::Globals;
 use crate::cli::args::{DemoArgs, GlyphKind, Method};
@@ -447,13 +447,15 @@ pub fn run(args: &DemoArgs, globals: Globals) -> Result<()> {
     )?
     .points;
     let on_mesh: Vec<Vector3<f64>> = samples.iter().map(|p| p.position(&coarse)).collect();
-    let (dq, fq) = (cf.field(&d_coarse), cf.field(&f_coarse));
+    let (dq, fq) = (cf.field(&d_coarse)?, cf.field(&f_coarse)?);
     let exclusion = EXCLUSION_EDGES * coarse.mean_edge_length();
     let mut rows = Vec::new();
     for method in [Method::Smooth, Method::Linear] {
-        let ev =
-            cf.evaluator(method)?
-                .evaluate_batch(&samples, &[&dq, &fq], Execution::Parallel)?;
+        let ev = cf.evaluator(method)?.evaluate_batch(
+            &samples,
+            &[&dq, &fq],
+            dg_core::Parallelism::Rayon,
+        )?;
         rows.push(errors(&ev, &on_mesh, &source_points, exclusion));
     }
     let elapsed = start.elapsed().as_secs_f64();

@@ -56,7 +56,7 @@ pub fn run(args: &FieldArgs, globals: Globals) -> Result<()> {
     let table = match &points {
         None => pipeline::vertex_field(&fitted, &values),
         Some(points) => {
-            let field = fitted.field(&values);
+            let field = fitted.field(&values)?;
             let e = fitted
                 .evaluate(args.method, points, &[&field], globals)
                 .with_context(|| file.clone())?;
