@@ -42,9 +42,11 @@
 //! placed it is not moved. The passes stop when no face proposes anything. On a flat mesh every
 //! proposal is the exact position, so the 2-ring is an exact isometry too.
 //!
-//! At very high valence the 2-ring is cut to the [`PolarOptions::max_two_ring`] entries of
-//! smallest domain radius (placement order kept), so that storage and the fits on it stay
-//! bounded; [`PolarCoordinates::is_two_ring_capped`] reports it.
+//! At very high valence the placement stops after the pass at which
+//! [`PolarOptions::max_two_ring`] vertices are placed (passes move outwards), and the 2-ring is
+//! cut to that many entries of smallest domain radius (placement order kept), so that time,
+//! storage and the fits on it stay bounded; [`PolarCoordinates::is_two_ring_capped`] reports
+//! it.
 //!
 //! # Numerics and layout
 //! Lengths and angles come from [`IntrinsicGeometry`] (overflow-free), so the chart is the same
@@ -555,7 +557,13 @@ fn two_ring<T: Real>(
     s.frontier.clear();
     s.frontier.extend(1..n_ring);
     let mut pass = 0u32;
+    let mut stopped = false;
     while !s.frontier.is_empty() {
+        if s.two.len() >= cap {
+            // Passes move outwards: once the cap is reached, what is left is farther.
+            stopped = true;
+            break;
+        }
         pass += 1;
         s.proposed.clear();
         for fk in 0..s.frontier.len() {
@@ -612,8 +620,8 @@ fn two_ring<T: Real>(
             s.frontier.push(wk as u32);
         }
     }
-    let capped = s.two.len() > cap;
-    if capped {
+    let capped = stopped || s.two.len() > cap;
+    if s.two.len() > cap {
         // Keep the `cap` entries of smallest radius, in placement order.
         s.ranked.clear();
         s.ranked.extend(

@@ -1,10 +1,12 @@
 //! # mesh-blend: nearly smooth operators at any point of a triangle mesh
 //!
 //! The second step of Mancinelli & Puppo, "Nearly smooth differential operators on surface
-//! meshes" (§4.2): every vertex carries a quadric `x_i` (and, for each scalar field, a quadratic
-//! `f_i`) over its polar (discrete log-map) domain; at a point `p̄` of a triangle the three
-//! corner quadrics are reparametrized to the triangle frame and blended with the barycentric
-//! weights. The blended patch gives, in closed form, the point on the smooth surface, its normal,
+//! meshes" (§4.2): every vertex carries a patch `x_i` (and, for each scalar field, a field
+//! patch `f_i`) over its parameter domain — the paper's quadric over the polar (log-map)
+//! coordinates, or the degree-4 height jet over the tangent plane of `docs/METHOD.md`, any
+//! [`VertexPatch`]; at a point `p̄` of a triangle the three corner patches are reparametrized to
+//! the triangle frame and blended with the barycentric weights (through their 2-jets at the
+//! mapped points, so the degree of the patches does not matter). The blended patch gives, in closed form, the point on the smooth surface, its normal,
 //! metric, curvatures, and the gradient, Hessian and Laplacian of every field. Operators are
 //! smooth inside faces and continuous across edges and vertices.
 //!
@@ -13,25 +15,27 @@
 //! ## The construction (METHOD.md, step 2)
 //! For `p̄` in face `(v_0, v_1, v_2)` with weights `b`: the triangle frame has origin `p̄`,
 //! s-axis along `v_1 − v_0`, t-axis `n_t × s`. For each corner `c`:
-//! 1. `p̃_c = Σ_{m≠c} b_m u_m^(c)` (polar coordinates of the other corners in the domain of
-//!    `c`, [`FaceCorners`]); `J = J_c(p̃_c)`, `n_c` its normal;
+//! 1. `p̃_c = Σ_{m≠c} b_m u_m^(c)` (coordinates of the other corners in the domain of `c`:
+//!    polar for quadrics, tangent-plane projections for jets, [`FaceCorners`]);
+//!    `J = J_c(p̃_c)`, `n_c` its normal;
 //! 2. `e0' = J p̃_c / |J p̃_c|`, `e1' = n_c × e0'`, `e_k = J⁺ e_k'` (not normalised: T0);
 //! 3. `θ_c = atan2((s × d)·n_t, s·d)` with `d = p̄ − v_c`, the same expression for every corner;
 //!    T1 is the rotation by `−θ_c`;
-//! 4. `T_c(s, t) = p̃_c + [e0 e1] R(−θ_c) (s, t)ᵀ`; `x_c ∘ T_c` by
-//!    [`Quadric::compose_affine`](dg_core::Quadric::compose_affine).
+//! 4. `T_c(s, t) = p̃_c + [e0 e1] R(−θ_c) (s, t)ᵀ`; the 2-jet of `x_c ∘ T_c` at the origin is
+//!    the jet of `x_c` at `p̃_c` reparametrized by the linear part of `T_c`; the blended jet is
+//!    `Σ_c b_c` of those.
 //!
 //! At a vertex (`p̃_c = 0`) the direction of the edge `v_c → v_{c+1}` and its domain image are
 //! used instead of `p̄ − v_c` and `p̃_c`. There is no "close to a vertex" tolerance switch.
 //!
 //! ## Use
-//! - [`SurfaceEvaluator`]: one per mesh and [`Method`] (the blended quadrics or the linear
-//!   baseline). [`SurfaceEvaluator::frame`] does the per-point work once ([`PointFrame`]); its
+//! - [`SurfaceEvaluator`]: one per mesh and [`Method`] (the blended patches or the linear
+//!   baseline: interpolation of the vertex estimates, for every patch type). [`SurfaceEvaluator::frame`] does the per-point work once ([`PointFrame`]); its
 //!   [`geometry`](PointFrame::geometry) and [`field`](PointFrame::field) reuse it. Batch calls
-//!   ([`SurfaceEvaluator::evaluate_batch`], `frames`, `geometry_batch`) run in parallel or
-//!   sequentially with identical results, one `Result` per point.
+//!   ([`SurfaceEvaluator::evaluate_batch`], `frames`, `geometry_batch`) take a
+//!   [`dg_core::Parallelism`] and give identical results either way, one `Result` per point.
 //! - [`SparseEvaluation`]: for fixed points, CSR matrices from vertex values to values,
-//!   gradients and Laplacians, built through the `5n × n` fitting matrix.
+//!   gradients and Laplacians, built through the `k·n × n` fitting matrix of mesh-fit.
 //! - [`regular_samples`] (RS), [`poisson_disk_samples`] (PS), [`reconstruct_mesh`] (Fig. 2).
 //! - [`piecewise_linear_gradient`]: the per-face gradient of the linear interpolant.
 //!
@@ -77,27 +81,33 @@
 //! ```
 //!
 //! ## The whole pipeline
-//! Polar coordinates (`dg_mesh::polar`), vertex fits (`mesh_fit`), then blending:
+//! Vertex fits (`mesh_fit`, default preset `jet4`), the corner table of their domains, then
+//! blending:
 //! ```
-//! use dg_mesh::{generators, polar::PolarCoordinates};
-//! use mesh_blend::{Execution, FaceCorners, Method, SurfaceEvaluator, regular_samples};
+//! use dg_core::Parallelism;
+//! use dg_mesh::generators;
+//! use mesh_blend::{FaceCorners, Method, SurfaceEvaluator, regular_samples};
 //! let mesh = generators::icosphere::<f64>(3, 1.0)?;
-//! let polar = PolarCoordinates::compute(&mesh);
-//! let corners = FaceCorners::from_polar(&mesh, &polar)?;
-//! let fit = mesh_fit::fit_mesh(&mesh);
+//! let fit = mesh_fit::fit_mesh(&mesh)?;
+//! let corners = FaceCorners::from_patches(&mesh, fit.patches(), fit.polar())?;
 //! let z: Vec<f64> = mesh.positions().iter().map(|p| p.z).collect();
-//! let field = fit.fit_field(&z);
-//! let eval = SurfaceEvaluator::try_new(&mesh, &corners, fit.quadrics(), Method::Smooth)?;
+//! let field = fit.fit_field(&z)?;
+//! let eval = SurfaceEvaluator::try_new(&mesh, &corners, fit.patches(), Method::Smooth)?;
 //! let points = regular_samples(&mesh, 3)?;
-//! for r in eval.evaluate_batch(&points, &[&field], Execution::Parallel)? {
+//! for r in eval.evaluate_batch(&points, &[&field], Parallelism::Rayon)? {
 //!     let r = r?;
-//!     assert!((r.geometry.curvature.gaussian - 1.0).abs() < 0.02);
+//!     assert!((r.geometry.curvature.gaussian - 1.0).abs() < 1e-2);
 //!     // Δz = −2 H n_z = −2 z on the unit sphere.
 //!     let p = r.geometry.position;
-//!     assert!((r.fields[0].laplacian + 2.0 * p.z).abs() < 0.1);
+//!     assert!((r.fields[0].laplacian + 2.0 * p.z).abs() < 2e-2);
 //! }
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
+//!
+//! ## Speed of the sparse path
+//! [`SparseEvaluation::assemble`] merges, per point, the three corners' rows of the fitting
+//! matrix (which share their columns) instead of sorting their entries; see
+//! `docs/PERFORMANCE.md` for the time per point with the degree-4 stencil.
 #![deny(missing_docs)]
 
 mod blend;

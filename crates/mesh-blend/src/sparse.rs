@@ -272,36 +272,27 @@ fn point_rows<T: Real>(
         if !shared {
             break;
         }
-        // Combined rows over the corner's columns, plus its own value term at column v.
+        // Combined rows over the corner's columns (which hold column v: the diagonal entry of
+        // the fitting matrix), plus the corner's own value term at column v.
+        let Ok(at_v) = first.binary_search(&v) else {
+            shared = false;
+            break;
+        };
         let cols = &mut s.cols[c];
         cols.clear();
         cols.extend_from_slice(first);
-        let at_v = match cols.binary_search(&v) {
-            Ok(p) => p,
-            Err(p) => {
-                cols.insert(p, v);
-                p
-            }
-        };
-        let own = cols.len() != first.len();
         for o in 0..5 {
             let vals = &mut s.vals[c][o];
             vals.clear();
-            vals.resize(cols.len(), T::zero());
-        }
-        for (q, r) in rows.enumerate() {
-            let row = &data[indptr[r]..indptr[r + 1]];
-            for o in 0..5 {
+            vals.resize(first.len(), T::zero());
+            for (q, r) in rows.clone().enumerate() {
                 let wq = w[c][o][1 + q];
-                let vals = &mut s.vals[c][o];
-                for (p, &a) in row.iter().enumerate() {
-                    let slot = if own && p >= at_v { p + 1 } else { p };
-                    vals[slot] += wq * a;
+                let row = &data[indptr[r]..indptr[r + 1]];
+                for (x, &a) in vals.iter_mut().zip(row) {
+                    *x += wq * a;
                 }
             }
-        }
-        for o in 0..5 {
-            s.vals[c][o][at_v] += w[c][o][0];
+            vals[at_v] += w[c][o][0];
         }
     }
     if shared {

@@ -4,7 +4,7 @@
 //! `dg curvature` for the default preset).
 //!
 //! Run: `cargo run --release -p mesh-fit --example curvature_io -- PRESET IN.obj OUT.ply`.
-//! With `--field` it also fits one field and assembles the fitting matrix (the work a field
+//! `--loop N` subdivides the mesh N times after reading (Loop). With `--field` it also fits one field and assembles the fitting matrix (the work a field
 //! query adds), to measure their time and memory.
 
 use std::time::Instant;
@@ -15,11 +15,18 @@ use mesh_fit::{FitPreset, fit_mesh_with};
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let [preset, input, output, rest @ ..] = args.as_slice() else {
-        return Err("usage: curvature_io PRESET IN OUT.ply [--field]".into());
+        return Err("usage: curvature_io PRESET IN OUT.ply [--loop N] [--field]".into());
     };
     let preset: FitPreset = preset.parse()?;
     let t0 = Instant::now();
-    let mesh = read_mesh::<f64>(input)?.mesh;
+    let mut mesh = read_mesh::<f64>(input)?.mesh;
+    // `--loop N`: N steps of Loop subdivision after reading (the 280k / 1.1M-face bunnies).
+    if let Some(k) = rest.iter().position(|a| a == "--loop") {
+        let steps: usize = rest.get(k + 1).ok_or("--loop needs a count")?.parse()?;
+        for _ in 0..steps {
+            mesh = dg_mesh::generators::loop_subdivide(&mesh)?;
+        }
+    }
     let t_read = t0.elapsed();
     let t = Instant::now();
     let fit = fit_mesh_with(&mesh, &preset.options())?;

@@ -42,11 +42,17 @@
 //!   caught before either.
 //! - **Fallbacks** of the jets of degree ≥ 3 ([`Fallback`]): a stencil of fewer than
 //!   [`FitOptions::min_points`] points, or a stencil spanning too much of a curvature radius —
-//!   `κ ρ > 1` with `κ = max(|k1|, |k2|)` of a degree-2 jet on the 2-ring and `ρ` the largest
+//!   `κ ρ > 2.5` with `κ = max(|k1|, |k2|)` of a degree-2 jet on the 2-ring and `ρ` the largest
 //!   projected stencil radius — get that degree-2 jet (its coefficients padded, so the matrix
-//!   layout stays uniform). The threshold 1 was tuned on the test tori (see
-//!   `docs/ACCURACY.md`): the quartic still wins at `κρ ≈ 0.7` and loses at `κρ ≈ 1.35`.
-//!   Boundary vertices are flagged in [`FitReport::boundary`].
+//!   layout stays uniform). **The threshold was tuned by measurement** (mean vertex errors of
+//!   `jet4`, `examples/curvature_study.rs` with `MAX_KAPPA_RHO`): on `torus_jit_40x16`
+//!   (`κρ` about 1.3–2.4) the quartic beats the degree-2 fallback overall (mean K error 0.157
+//!   without fallbacks, 0.249 with the threshold at 1, 0.165 at 2), on `torus_jit_20x8`
+//!   (`κρ` near 3) it breaks down (K 5.9 without fallbacks, 1.22 at thresholds 1–2, 1.25 at
+//!   2.5, 1.30 at 3). The threshold 1 first suggested would make every vertex of the 40×16 and
+//!   178 of the 80×32 torus fall back, at a loss. On such coarse meshes the log-map `quadric` is
+//!   the better preset (K 0.087 / 0.29 on 40×16 / 20×8). Boundary vertices are flagged in
+//!   [`FitReport::boundary`].
 //! - **Diagnostics**: a [`FitReport`] per vertex (patch fitted, stencil, rows, rank,
 //!   condition, method, fallback, `κρ`, boundary, cap); a vertex that cannot be fitted gets a
 //!   [`FitError`] in its entry, the constant patch `v_i` and empty rows in the matrices.

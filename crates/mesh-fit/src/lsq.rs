@@ -189,6 +189,67 @@ impl<T: Real> Lsq<T> {
         self.svd(k, m, rank_tolerance)
     }
 
+    /// The least-squares coefficients of `r` right-hand sides `y` (row-major, `r` per row)
+    /// without forming the pseudo-inverse when the normal equations are used:
+    /// `c = N⁻¹ Σ_j w_j² a_j y_jᵀ` (`k × r`, row-major, into `out`). Falls back to the
+    /// pseudo-inverse (SVD) like [`solve`](Self::solve). The caller checked finiteness.
+    pub(crate) fn solve_rhs(
+        &mut self,
+        k: usize,
+        y: &[T],
+        r: usize,
+        rank_tolerance: f64,
+        out: &mut [T],
+    ) -> LsqInfo {
+        let m = self.rows.len() / k;
+        out[..k * r].iter_mut().for_each(|x| *x = T::zero());
+        if m >= k {
+            let n = self.normal_matrix(k);
+            let limit = to_f64(epsilon::<T>()).powf(-1.0 / 3.0);
+            if let Some(ni) = cholesky_inverse(&n, k) {
+                let condition = to_f64((frobenius(&n, k) * frobenius(&ni, k)).sqrt());
+                if condition <= limit {
+                    let mut b = [[T::zero(); 3]; MAX_MONOMIALS];
+                    for j in 0..m {
+                        let a = &self.rows[j * k..(j + 1) * k];
+                        let w = self.weight(j);
+                        let w2 = w * w;
+                        for (q, bq) in b.iter_mut().enumerate().take(k) {
+                            let aq = a[q] * w2;
+                            for c in 0..r {
+                                bq[c] += aq * y[j * r + c];
+                            }
+                        }
+                    }
+                    for (q, row) in ni.iter().enumerate().take(k) {
+                        for c in 0..r {
+                            let mut x = T::zero();
+                            for p in 0..k {
+                                x += row[p] * b[p][c];
+                            }
+                            out[q * r + c] = x;
+                        }
+                    }
+                    return LsqInfo {
+                        rank: k,
+                        condition,
+                        method: PseudoInverseMethod::NormalEquations,
+                    };
+                }
+            }
+        }
+        let info = self.svd(k, m, rank_tolerance);
+        for j in 0..m {
+            for q in 0..k {
+                let p = self.pinv[j * k + q];
+                for c in 0..r {
+                    out[q * r + c] += p * y[j * r + c];
+                }
+            }
+        }
+        info
+    }
+
     fn svd(&mut self, k: usize, m: usize, rank_tolerance: f64) -> LsqInfo {
         let failed = |this: &mut Self| {
             this.pinv.clear();

@@ -116,7 +116,7 @@ pub struct FitOptions {
     pub min_points: usize,
     /// The curvature-extent threshold: fall back when `κ ρ` exceeds it, with
     /// `κ = max(|k1|, |k2|)` of the degree-2 jet on the 2-ring and `ρ` the largest projected
-    /// radius of the stencil (default 1.0, tuned on the test tori; see the crate docs).
+    /// radius of the stencil (default 2.5, tuned on the test tori; see the crate docs).
     pub max_kappa_rho: f64,
     /// [`StencilPolicy::Auto`]: grow the stencil when the 1-ring has fewer points than this
     /// (default 5).
@@ -158,7 +158,7 @@ impl FitOptions {
     }
 
     /// `jet4`, the default: degree-4 tangent jet on the 3-ring, Gaussian weights `σ = 1.5`,
-    /// fallbacks on (fewer than 20 points, `κρ > 1`).
+    /// fallbacks on (fewer than 20 points, `κρ > 2.5`).
     pub fn jet4() -> Self {
         Self {
             fallbacks: true,
@@ -171,7 +171,7 @@ impl FitOptions {
     }
 
     /// `jet3`: degree-3 tangent jet on the 2-ring, Gaussian weights `σ = 1.5`, fallbacks on
-    /// (fewer than 12 points, `κρ > 1`).
+    /// (fewer than 12 points, `κρ > 2.5`).
     pub fn jet3() -> Self {
         Self {
             fallbacks: true,

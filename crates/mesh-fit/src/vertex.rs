@@ -283,16 +283,27 @@ impl<T: Real> Context<'_, T> {
         };
         self.load_polar(polar, v, len, ws);
         self.design(scale, &basis, ws);
-        let info = self.solve(v, 5, ws)?;
-        quadric_pinv_unscale(&mut ws.lsq.pinv, scale);
+        if !ws.lsq.is_finite() {
+            return Err(FitError::NonFinite { vertex: v });
+        }
+        // Right-hand sides: the offsets x_j − x_i, three per row.
         let x = self.positions[v.index()];
+        ws.heights.clear();
+        for w in &ws.ids {
+            let d = self.positions[w.index()] - x;
+            ws.heights.extend_from_slice(&[d.x, d.y, d.z]);
+        }
+        let mut c = [T::zero(); 3 * MAX_MONOMIALS];
+        let info = ws
+            .lsq
+            .solve_rhs(5, &ws.heights, 3, self.options.rank_tolerance, &mut c);
+        // Coefficients of the unscaled monomials: divide by r̃^(a+b).
+        let inv = T::one() / scale;
+        let unscale = [inv, inv, inv * inv, inv * inv, inv * inv];
         let mut coeffs = [Vector3::zeros(); 6];
         coeffs[0] = x;
-        for (p, w) in ws.lsq.pinv.chunks_exact(5).zip(&ws.ids) {
-            let d = self.positions[w.index()] - x;
-            for k in 0..5 {
-                coeffs[k + 1] += d * p[k];
-            }
+        for q in 0..5 {
+            coeffs[q + 1] = Vector3::new(c[3 * q], c[3 * q + 1], c[3 * q + 2]) * unscale[q];
         }
         if !coeffs.iter().all(|c| c.iter().all(|x| x.is_finite())) {
             return Err(FitError::NonFinite { vertex: v });
@@ -316,13 +327,13 @@ impl<T: Real> Context<'_, T> {
         let k = basis.len();
         self.load_projected(frame, ids, ws);
         self.design(scale, &basis, ws);
-        let info = self.solve(v, k, ws)?;
-        let mut c = [T::zero(); MAX_MONOMIALS];
-        for (p, z) in ws.lsq.pinv.chunks_exact(k).zip(&ws.heights) {
-            for q in 0..k {
-                c[q] += p[q] * *z;
-            }
+        if !ws.lsq.is_finite() || !ws.heights.iter().all(|z| z.is_finite()) {
+            return Err(FitError::NonFinite { vertex: v });
         }
+        let mut c = [T::zero(); MAX_MONOMIALS];
+        let info = ws
+            .lsq
+            .solve_rhs(k, &ws.heights, 1, self.options.rank_tolerance, &mut c);
         if !c.iter().all(|x| x.is_finite()) {
             return Err(FitError::NonFinite { vertex: v });
         }
