@@ -64,6 +64,18 @@ impl<T: Real> SurfaceJet<T> {
 }
 
 impl<T: Real> FieldJet<T> {
+    /// The jet `(f, f_s, f_t, f_ss, f_st, f_tt)` from its components in that order.
+    pub fn from_components([f, f_s, f_t, f_ss, f_st, f_tt]: [T; 6]) -> Self {
+        Self {
+            f,
+            f_s,
+            f_t,
+            f_ss,
+            f_st,
+            f_tt,
+        }
+    }
+
     /// The jet of a constant field.
     pub fn constant(value: T) -> Self {
         let z = T::zero();

@@ -304,14 +304,8 @@ impl<T: Real> PolynomialField<T> {
 
 impl<T: Real> LocalField<T> for PolynomialField<T> {
     fn field_jet(&self, s: T, t: T) -> FieldJet<T> {
-        let [f, f_s, f_t, f_ss, f_st, f_tt] = self.basis.combine_jets(&self.coeffs, s, t);
-        FieldJet {
-            f: f + self.value,
-            f_s,
-            f_t,
-            f_ss,
-            f_st,
-            f_tt,
-        }
+        let mut j = self.basis.combine_jets(&self.coeffs, s, t);
+        j[0] += self.value;
+        FieldJet::from_components(j)
     }
 }

@@ -247,15 +247,7 @@ impl<T: Real> QuadraticField<T> {
 
 impl<T: Real> LocalField<T> for QuadraticField<T> {
     fn field_jet(&self, s: T, t: T) -> FieldJet<T> {
-        let [f, f_s, f_t, f_ss, f_st, f_tt] = jet_components(&self.coeffs, s, t);
-        FieldJet {
-            f,
-            f_s,
-            f_t,
-            f_ss,
-            f_st,
-            f_tt,
-        }
+        FieldJet::from_components(jet_components(&self.coeffs, s, t))
     }
 
     fn value(&self, s: T, t: T) -> T {

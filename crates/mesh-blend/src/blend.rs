@@ -55,15 +55,7 @@ pub(crate) fn basis_field_jets<T: Real>(
         if k == 0 {
             FieldJet::constant(T::one())
         } else {
-            let [f, f_s, f_t, f_ss, f_st, f_tt] = raw[k - 1];
-            FieldJet {
-                f,
-                f_s,
-                f_t,
-                f_ss,
-                f_st,
-                f_tt,
-            }
+            FieldJet::from_components(raw[k - 1])
         }
     })
 }

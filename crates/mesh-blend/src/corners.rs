@@ -23,6 +23,20 @@ pub struct FaceCorners<T: Real> {
     coords: Vec<[[Vector2<T>; 3]; 3]>,
 }
 
+/// The polar coordinate of face vertex `w` in the chart of `v` (the point map at `w`'s unit
+/// weight).
+fn polar_coordinate<T: Real>(
+    mesh: &TriMesh<T>,
+    polar: &PolarCoordinates<T>,
+    v: VertexId,
+    face: FaceId,
+    w: VertexId,
+) -> Result<Vector2<T>, BlendError> {
+    let fv = mesh.face_vertices(face);
+    let bary = fv.map(|x| if x == w { T::one() } else { T::zero() });
+    Ok(polar.map_point(v, &SurfacePoint { face, bary })?)
+}
+
 impl<T: Real> FaceCorners<T> {
     /// Builds the table by asking `coordinate(vertex, face, other)` for the polar coordinate of
     /// `other` in the domain of `vertex`, for every face and ordered pair of distinct corners.
@@ -95,16 +109,7 @@ impl<T: Real> FaceCorners<T> {
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn from_polar(mesh: &TriMesh<T>, polar: &PolarCoordinates<T>) -> Result<Self, BlendError> {
-        Self::try_from_fn(mesh, |v, face, w| {
-            let fv = mesh.face_vertices(face);
-            let mut bary = [T::zero(); 3];
-            for k in 0..3 {
-                if fv[k] == w {
-                    bary[k] = T::one();
-                }
-            }
-            Ok(polar.map_point(v, &SurfacePoint { face, bary })?)
-        })
+        Self::try_from_fn(mesh, |v, face, w| polar_coordinate(mesh, polar, v, face, w))
     }
 
     /// The table of the domains the vertex patches were fitted in: for a
@@ -149,14 +154,7 @@ impl<T: Real> FaceCorners<T> {
             }
             Patch::Quadric(_) => {
                 let polar = polar.ok_or(BlendError::MissingPolar { vertex: v })?;
-                let fv = mesh.face_vertices(face);
-                let mut bary = [T::zero(); 3];
-                for k in 0..3 {
-                    if fv[k] == w {
-                        bary[k] = T::one();
-                    }
-                }
-                Ok(polar.map_point(v, &SurfacePoint { face, bary })?)
+                polar_coordinate(mesh, polar, v, face, w)
             }
         })
     }

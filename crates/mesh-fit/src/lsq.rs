@@ -154,37 +154,41 @@ impl<T: Real> Lsq<T> {
         }
     }
 
+    /// `N⁻¹` and the condition estimate when the normal equations are positive definite and
+    /// `κ ≤ ε^(−1/3)` (module docs), `None` otherwise.
+    fn well_conditioned_inverse(&self, k: usize) -> Option<(Square<T>, f64)> {
+        let n = self.normal_matrix(k);
+        let ni = cholesky_inverse(&n, k)?;
+        let condition = to_f64((frobenius(&n, k) * frobenius(&ni, k)).sqrt());
+        (condition <= to_f64(epsilon::<T>()).powf(-1.0 / 3.0)).then_some((ni, condition))
+    }
+
     /// Computes the pseudo-inverse of the `k`-column design in `rows` (with `weights`) into
     /// `pinv` (`k` values per row). The caller checked [`is_finite`](Self::is_finite).
     pub(crate) fn solve(&mut self, k: usize, rank_tolerance: f64) -> LsqInfo {
         let m = self.rows.len() / k;
         self.pinv.clear();
-        if m >= k {
-            let n = self.normal_matrix(k);
-            let limit = to_f64(epsilon::<T>()).powf(-1.0 / 3.0);
-            if let Some(ni) = cholesky_inverse(&n, k) {
-                let condition = to_f64((frobenius(&n, k) * frobenius(&ni, k)).sqrt());
-                if condition <= limit {
-                    self.pinv.reserve(m * k);
-                    for j in 0..m {
-                        let a = &self.rows[j * k..(j + 1) * k];
-                        let w = self.weight(j);
-                        let w2 = w * w;
-                        for row in &ni[..k] {
-                            let mut x = T::zero();
-                            for q in 0..k {
-                                x += row[q] * a[q];
-                            }
-                            self.pinv.push(x * w2);
-                        }
+        if m >= k
+            && let Some((ni, condition)) = self.well_conditioned_inverse(k)
+        {
+            self.pinv.reserve(m * k);
+            for j in 0..m {
+                let a = &self.rows[j * k..(j + 1) * k];
+                let w = self.weight(j);
+                let w2 = w * w;
+                for row in &ni[..k] {
+                    let mut x = T::zero();
+                    for q in 0..k {
+                        x += row[q] * a[q];
                     }
-                    return LsqInfo {
-                        rank: k,
-                        condition,
-                        method: PseudoInverseMethod::NormalEquations,
-                    };
+                    self.pinv.push(x * w2);
                 }
             }
+            return LsqInfo {
+                rank: k,
+                condition,
+                method: PseudoInverseMethod::NormalEquations,
+            };
         }
         self.svd(k, m, rank_tolerance)
     }
@@ -203,40 +207,35 @@ impl<T: Real> Lsq<T> {
     ) -> LsqInfo {
         let m = self.rows.len() / k;
         out[..k * r].iter_mut().for_each(|x| *x = T::zero());
-        if m >= k {
-            let n = self.normal_matrix(k);
-            let limit = to_f64(epsilon::<T>()).powf(-1.0 / 3.0);
-            if let Some(ni) = cholesky_inverse(&n, k) {
-                let condition = to_f64((frobenius(&n, k) * frobenius(&ni, k)).sqrt());
-                if condition <= limit {
-                    let mut b = [[T::zero(); 3]; MAX_MONOMIALS];
-                    for j in 0..m {
-                        let a = &self.rows[j * k..(j + 1) * k];
-                        let w = self.weight(j);
-                        let w2 = w * w;
-                        for (q, bq) in b.iter_mut().enumerate().take(k) {
-                            let aq = a[q] * w2;
-                            for c in 0..r {
-                                bq[c] += aq * y[j * r + c];
-                            }
-                        }
+        if m >= k
+            && let Some((ni, condition)) = self.well_conditioned_inverse(k)
+        {
+            let mut b = [[T::zero(); 3]; MAX_MONOMIALS];
+            for j in 0..m {
+                let a = &self.rows[j * k..(j + 1) * k];
+                let w = self.weight(j);
+                let w2 = w * w;
+                for (q, bq) in b.iter_mut().enumerate().take(k) {
+                    let aq = a[q] * w2;
+                    for c in 0..r {
+                        bq[c] += aq * y[j * r + c];
                     }
-                    for (q, row) in ni.iter().enumerate().take(k) {
-                        for c in 0..r {
-                            let mut x = T::zero();
-                            for p in 0..k {
-                                x += row[p] * b[p][c];
-                            }
-                            out[q * r + c] = x;
-                        }
-                    }
-                    return LsqInfo {
-                        rank: k,
-                        condition,
-                        method: PseudoInverseMethod::NormalEquations,
-                    };
                 }
             }
+            for (q, row) in ni.iter().enumerate().take(k) {
+                for c in 0..r {
+                    let mut x = T::zero();
+                    for p in 0..k {
+                        x += row[p] * b[p][c];
+                    }
+                    out[q * r + c] = x;
+                }
+            }
+            return LsqInfo {
+                rank: k,
+                condition,
+                method: PseudoInverseMethod::NormalEquations,
+            };
         }
         let info = self.svd(k, m, rank_tolerance);
         for j in 0..m {

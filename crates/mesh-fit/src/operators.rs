@@ -25,17 +25,7 @@ use crate::{FitError, MeshFit};
 /// The jets at the origin of the monomials of `basis`.
 fn unit_jets<T: Real>(basis: &MonomialBasis<T>) -> [FieldJet<T>; MAX_MONOMIALS] {
     let jets = basis.jets(T::zero(), T::zero());
-    std::array::from_fn(|k| {
-        let [f, f_s, f_t, f_ss, f_st, f_tt] = jets[k];
-        FieldJet {
-            f,
-            f_s,
-            f_t,
-            f_ss,
-            f_st,
-            f_tt,
-        }
-    })
+    std::array::from_fn(|k| FieldJet::from_components(jets[k]))
 }
 
 /// Curvatures and normals of every vertex as plain arrays (NaN in the rows of `failed`).
@@ -175,6 +165,24 @@ impl<T: Real> MeshFit<T> {
             .collect())
     }
 
+    /// The rows `W_i` of a linear vertex operator over the field coefficients of vertex `i`:
+    /// `set(geometry, unit jet of monomial q, W, q)` fills column `q`; `None` where the vertex
+    /// has no geometry.
+    fn operator_rows(
+        &self,
+        i: usize,
+        set: impl Fn(&JetGeometry<T>, &FieldJet<T>, &mut [[T; MAX_MONOMIALS]; 3], usize),
+    ) -> Option<[[T; MAX_MONOMIALS]; 3]> {
+        let v = VertexId(i as u32);
+        let g = self.vertex_geometry(v).ok()?;
+        let basis = self.patch(v).field_basis();
+        let mut w = [[T::zero(); MAX_MONOMIALS]; 3];
+        for (q, jet) in unit_jets(&basis).iter().enumerate().take(basis.len()) {
+            set(&g, jet, &mut w, q);
+        }
+        Some(w)
+    }
+
     fn map_vertices<X: Send>(
         &self,
         f: impl Fn(&JetGeometry<T>, usize) -> X + Sync,
@@ -189,18 +197,12 @@ impl<T: Real> MeshFit<T> {
     /// (non-degenerate) fit have zero rows and are listed in [`SparseOperator::undefined`].
     pub fn gradient_matrix(&self) -> SparseOperator<T> {
         let weights = |i: usize| {
-            let v = VertexId(i as u32);
-            let g = self.vertex_geometry(v).ok()?;
-            let basis = self.patch(v).field_basis();
-            let jets = unit_jets(&basis);
-            let mut w = [[T::zero(); MAX_MONOMIALS]; 3];
-            for (q, jet) in jets.iter().enumerate().take(basis.len()) {
+            self.operator_rows(i, |g, jet, w, q| {
                 let grad = g.gradient(jet);
                 for r in 0..3 {
                     w[r][q] = grad[r];
                 }
-            }
-            Some(w)
+            })
         };
         assemble_rows(
             self,
@@ -231,17 +233,7 @@ impl<T: Real> MeshFit<T> {
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn laplacian_matrix(&self) -> SparseOperator<T> {
-        let weights = |i: usize| {
-            let v = VertexId(i as u32);
-            let g = self.vertex_geometry(v).ok()?;
-            let basis = self.patch(v).field_basis();
-            let jets = unit_jets(&basis);
-            let mut w = [[T::zero(); MAX_MONOMIALS]; 3];
-            for (q, jet) in jets.iter().enumerate().take(basis.len()) {
-                w[0][q] = g.laplacian(jet);
-            }
-            Some(w)
-        };
+        let weights = |i: usize| self.operator_rows(i, |g, jet, w, q| w[0][q] = g.laplacian(jet));
         assemble_rows(
             self,
             1,
