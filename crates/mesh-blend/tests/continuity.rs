@@ -5,7 +5,7 @@ use crate::real_tests;
 use crate::support::{Setup, tol, v64};
 use dg_core::{AmbientField, Polynomial3, Real, Vector3, lit, to_f64};
 use dg_mesh::generators::{self, Jitter};
-use dg_mesh::{FaceId, SurfacePoint, VertexId};
+use dg_mesh::{FaceId, SurfacePoint, TriMesh, VertexId};
 use mesh_blend::{Method, PointEvaluation, SurfaceEvaluator};
 
 fn field_of<T: Real>() -> Polynomial3<T> {
@@ -50,7 +50,14 @@ fn compare<T: Real>(a: &PointEvaluation<T>, b: &PointEvaluation<T>, w: &mut Wors
 
 fn edges_and_vertices_are_continuous<T: Real>() {
     let mesh = generators::icosphere_with::<T>(2, lit(1.0), &Jitter::new(0.3, 17)).unwrap();
-    let setup = Setup::new(mesh);
+    for preset in mesh_fit::FitPreset::ALL {
+        continuity_of(mesh.clone(), preset);
+    }
+}
+
+/// Continuity of one preset's blend (its patches and corner domains).
+fn continuity_of<T: Real>(mesh: TriMesh<T>, preset: mesh_fit::FitPreset) {
+    let setup = Setup::with_preset(mesh, preset);
     let eval: SurfaceEvaluator<'_, T> = setup.evaluator(Method::Smooth);
     let poly = field_of::<T>();
     let field = setup.fit_values(|p| poly.value(p));
@@ -64,7 +71,7 @@ fn edges_and_vertices_are_continuous<T: Real>() {
         laplacian: 0.0,
     };
     let mut pl_jump = 0f64;
-    let values: Vec<T> = field.iter().map(|f| f.coeffs[0]).collect();
+    let values: Vec<T> = field.iter().map(|f| f.value).collect();
     let mut n_edges = 0;
     for f in 0..setup.mesh.n_faces() as u32 {
         let f = FaceId(f);

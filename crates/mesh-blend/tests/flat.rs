@@ -1,5 +1,5 @@
 //! Flat exactness: on planar meshes every quadratic field is reproduced exactly by the blended
-//! operators (value, gradient, Hessian, Laplacian; K = H = 0), and by the linear baseline for
+//! operators of every fit preset (value, gradient, Hessian, Laplacian; K = H = 0), and by the linear baseline for
 //! everything but the value.
 
 use crate::real_tests;
@@ -43,15 +43,28 @@ fn interior_faces<T: Real>(mesh: &TriMesh<T>) -> Vec<FaceId> {
         .collect()
 }
 
+/// Every preset (its patches and domains: tangent-plane jets and log-map quadrics).
 fn check_flat<T: Real>(mesh: TriMesh<T>, method: Method) {
-    let setup = Setup::new(mesh);
+    for preset in mesh_fit::FitPreset::ALL {
+        check_flat_preset(mesh.clone(), method, preset);
+    }
+}
+
+fn check_flat_preset<T: Real>(mesh: TriMesh<T>, method: Method, preset: mesh_fit::FitPreset) {
+    let setup = Setup::with_preset(mesh, preset);
     let eval = setup.evaluator(method);
     let h = setup.h();
     let q = Quadratic([0.3, -1.2, 0.7, 0.9, -1.4, 0.6]);
     let field =
         setup.fit_values(|p| lit(q.value(&Vector3::new(to_f64(p.x), to_f64(p.y), to_f64(p.z)))));
-    let faces = interior_faces(&setup.mesh);
-    assert!(faces.len() > 20, "too few interior faces");
+    // Faces whose corners were fitted with full rank (the model class is determined there;
+    // the paper's 1-ring is rank-deficient at valence 3 and 4).
+    let full_rank = |v: VertexId| setup.fit.report(v).as_ref().is_ok_and(|r| r.is_full_rank());
+    let faces: Vec<FaceId> = interior_faces(&setup.mesh)
+        .into_iter()
+        .filter(|&f| setup.mesh.face_vertices(f).iter().all(|&v| full_rank(v)))
+        .collect();
+    assert!(faces.len() > 20, "too few interior faces ({preset})");
     let points = points_in_faces::<T>(&faces, 3, 11);
     let (mut e_val, mut e_grad, mut e_hess, mut e_lap, mut e_curv) = (0f64, 0f64, 0f64, 0f64, 0f64);
     for p in &points {
@@ -86,23 +99,29 @@ fn check_flat<T: Real>(mesh: TriMesh<T>, method: Method) {
         assert!((crate::support::v64(&g.normal) - Vector3::z()).norm() <= tol::roundoff::<T>());
     }
     println!(
-        "{method:?} {}: h = {h:.3}, max errors value {e_val:.2e} grad {e_grad:.2e} hess {e_hess:.2e} lap {e_lap:.2e} K,H {e_curv:.2e}",
+        "{preset} {method:?} {}: h = {h:.3}, max errors value {e_val:.2e} grad {e_grad:.2e} hess {e_hess:.2e} lap {e_lap:.2e} K,H {e_curv:.2e}",
         std::any::type_name::<T>()
     );
-    assert!(e_val <= tol::roundoff::<T>(), "value error {e_val:e}");
+    assert!(
+        e_val <= tol::roundoff::<T>(),
+        "value error {e_val:e} ({preset})"
+    );
     assert!(
         e_grad <= tol::derivative::<T>(1, h),
-        "gradient error {e_grad:e}"
+        "gradient error {e_grad:e} ({preset})"
     );
     assert!(
         e_hess <= tol::derivative::<T>(2, h),
-        "Hessian error {e_hess:e}"
+        "Hessian error {e_hess:e} ({preset})"
     );
     assert!(
         e_lap <= tol::derivative::<T>(2, h),
-        "Laplacian error {e_lap:e}"
+        "Laplacian error {e_lap:e} ({preset})"
     );
-    assert!(e_curv <= tol::derivative::<T>(2, h), "curvature {e_curv:e}");
+    assert!(
+        e_curv <= tol::derivative::<T>(2, h),
+        "curvature {e_curv:e} ({preset})"
+    );
 }
 
 fn flat_delaunay_smooth<T: Real>() {
