@@ -43,8 +43,9 @@
 //! proposal is the exact position, so the 2-ring is an exact isometry too.
 //!
 //! At very high valence the placement stops after the pass at which
-//! [`PolarOptions::max_two_ring`] vertices are placed (passes move outwards), and the 2-ring is
-//! cut to that many entries of smallest domain radius (placement order kept), so that time,
+//! [`PolarOptions::max_two_ring`] vertices are placed, and the 2-ring is cut to that many of the
+//! placed entries, those of smallest domain radius (placement order kept): the kept vertices are
+//! among those of least unfolding depth, not necessarily the nearest of the whole 2-ring. Time,
 //! storage and the fits on it stay bounded; [`PolarCoordinates::is_two_ring_capped`] reports
 //! it.
 //!
@@ -560,7 +561,7 @@ fn two_ring<T: Real>(
     let mut stopped = false;
     while !s.frontier.is_empty() {
         if s.two.len() >= cap {
-            // Passes move outwards: once the cap is reached, what is left is farther.
+            // Enough placed: later passes only reach vertices of greater unfolding depth.
             stopped = true;
             break;
         }

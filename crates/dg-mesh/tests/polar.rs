@@ -329,7 +329,8 @@ fn scale_invariance<T: Real>() {
 }
 
 /// A bipyramid with two apexes of valence 600: every rim vertex sees the whole rim in its
-/// 2-ring, which is cut to the cap (nearest first); the apex's 1-ring is the whole rim.
+/// 2-ring; the placement stops at the cap and keeps the nearest placed entries; the apex's
+/// 1-ring is the whole rim.
 fn high_valence_two_ring_is_capped<T: Real>() {
     let n = 600;
     let mesh = generators::bipyramid::<T>(n, T::one()).unwrap();
@@ -344,22 +345,30 @@ fn high_valence_two_ring_is_capped<T: Real>() {
     assert!(polar.is_two_ring_capped(rim));
     let two = polar.two_ring(rim);
     assert_eq!(two.len(), cap);
-    // The kept entries are the nearest in the chart: no dropped entry is closer.
+    // The capped placement is a prefix of the full one (same passes, same coordinates), and
+    // keeps the nearest of what it placed: never farther than the first `cap` placed entries.
     let full =
         PolarCoordinates::compute_with(&mesh, &PolarOptions::default().with_max_two_ring(10 * n));
     assert!(!full.is_two_ring_capped(rim));
     assert_eq!(full.two_ring(rim).len(), n - 3);
-    let kept_max = two
-        .iter()
-        .map(|(_, u)| u.norm())
-        .fold(T::zero(), |a, b| a.max(b));
-    let dropped: Vec<_> = full
-        .two_ring(rim)
-        .iter()
-        .filter(|(w, _)| !two.iter().any(|(k, _)| k == w))
-        .collect();
-    assert_eq!(dropped.len(), n - 3 - cap);
-    assert!(dropped.iter().all(|(_, u)| u.norm() >= kept_max));
+    for (w, u) in two {
+        let (_, full_u) = full
+            .two_ring(rim)
+            .iter()
+            .find(|(k, _)| k == w)
+            .expect("placed");
+        assert_eq!(u, full_u);
+    }
+    let radius = |entries: &[(VertexId, Vector2<T>)]| {
+        entries
+            .iter()
+            .map(|(_, u)| u.norm())
+            .fold(T::zero(), |a, b| a.max(b))
+    };
+    assert!(radius(two) <= radius(&full.two_ring(rim)[..cap]));
+    // In placement order.
+    let order = |w: &VertexId| full.two_ring(rim).iter().position(|(k, _)| k == w);
+    assert!(two.windows(2).all(|p| order(&p[0].0) < order(&p[1].0)));
 }
 
 fn degenerate_and_isolated<T: Real>() {
