@@ -5,8 +5,7 @@ use anyhow::{Context, Result, bail};
 use dg_core::{FieldOperators, Vector3};
 use dg_render::{Glyph, Normals, Scene, Values, scale_arrows};
 use mesh_blend::{
-    Execution, PointEvaluation, PoissonOptions, PoissonTarget, poisson_disk_samples,
-    reconstruct_mesh,
+    PointEvaluation, PoissonOptions, PoissonTarget, poisson_disk_samples, reconstruct_mesh,
 };
 
 use super::Globals;
@@ -141,8 +140,8 @@ pub fn draw(fitted: &Fitted, spec: &DrawSpec, globals: Globals) -> Result<Drawin
         });
     }
     let eval = fitted.evaluator(spec.method)?;
-    let field = spec.field.map(|v| fitted.field(v));
-    let fields: Vec<&[dg_core::QuadraticField<f64>]> = field.iter().map(Vec::as_slice).collect();
+    let field = spec.field.map(|v| fitted.field(v)).transpose()?;
+    let fields: Vec<&[dg_core::PolynomialField<f64>]> = field.iter().map(Vec::as_slice).collect();
     let rec = Progress::spin(globals, "tessellating", || {
         reconstruct_mesh(&eval, spec.subdivisions)
     })
@@ -154,12 +153,12 @@ pub fn draw(fitted: &Fitted, spec: &DrawSpec, globals: Globals) -> Result<Drawin
     };
     let smooth = spec.method == Method::Smooth;
     if spec.scalar.is_some() || smooth {
-        let wanted: &[&[dg_core::QuadraticField<f64>]] = match spec.scalar {
+        let wanted: &[&[dg_core::PolynomialField<f64>]] = match spec.scalar {
             Some(_) => &fields,
             None => &[],
         };
         let evaluations = Progress::spin(globals, "evaluating", || {
-            eval.evaluate_batch(&rec.samples, wanted, Execution::Parallel)
+            eval.evaluate_batch(&rec.samples, wanted, dg_core::Parallelism::Rayon)
         })?;
         if let Some(scalar) = spec.scalar {
             let values: Vec<f64> = evaluations
@@ -188,11 +187,11 @@ pub fn draw(fitted: &Fitted, spec: &DrawSpec, globals: Globals) -> Result<Drawin
         };
         let samples =
             poisson_disk_samples(fitted.mesh, &options).context("cannot place the glyphs")?;
-        let gf: Vec<&[dg_core::QuadraticField<f64>]> = match kind {
+        let gf: Vec<&[dg_core::PolynomialField<f64>]> = match kind {
             GlyphKind::Metric => Vec::new(),
             GlyphKind::Gradient => fields.clone(),
         };
-        let evaluations = eval.evaluate_batch(&samples.points, &gf, Execution::Parallel)?;
+        let evaluations = eval.evaluate_batch(&samples.points, &gf, dg_core::Parallelism::Rayon)?;
         let ok: Vec<&PointEvaluation<f64>> = evaluations.iter().flatten().collect();
         let length = 0.45 * samples.radius;
         drawing.glyphs = match kind {
