@@ -3,3 +3,4 @@
 mod distance_field;
 mod file_round_trip;
 mod reconstruction;
+mod surface;

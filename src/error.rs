@@ -1,0 +1,62 @@
+//! The error type of the one-call [`Surface`](crate::Surface).
+
+use thiserror::Error;
+
+/// Why a [`Surface`](crate::Surface) could not be built or could not answer.
+///
+/// The errors of the crates underneath are kept as they are (their `Display` is shown
+/// unchanged and [`std::error::Error::source`] reaches them).
+#[derive(Debug, Error)]
+#[non_exhaustive]
+pub enum SurfaceError {
+    /// Reading the mesh file failed.
+    #[error(transparent)]
+    Io(#[from] dg_mesh::io::IoError),
+    /// The input does not describe a valid triangle mesh.
+    #[error(transparent)]
+    Mesh(#[from] dg_mesh::MeshError),
+    /// The vertex fits could not be computed (e.g. invalid fit options).
+    #[error(transparent)]
+    Fit(#[from] mesh_fit::FitError),
+    /// The blended evaluation could not be set up.
+    #[error(transparent)]
+    Blend(#[from] mesh_blend::BlendError),
+    /// The geodesic distances could not be computed.
+    #[error(transparent)]
+    Geodesic(#[from] dg_geodesic::GeodesicError),
+    /// A per-vertex input does not have one entry per input vertex.
+    #[error("{what} has {found} entries, the surface has {expected} vertices")]
+    LengthMismatch {
+        /// Which input.
+        what: &'static str,
+        /// Entries given.
+        found: usize,
+        /// Input vertices of the surface.
+        expected: usize,
+    },
+    /// A vertex index is not a vertex of the input.
+    #[error("vertex {vertex} is out of range (the surface has {n_vertices} vertices)")]
+    VertexOutOfRange {
+        /// The index given.
+        vertex: usize,
+        /// Input vertices of the surface.
+        n_vertices: usize,
+    },
+    /// A face index is not a face of the input.
+    #[error("face {face} is out of range (the surface has {n_faces} faces)")]
+    FaceOutOfRange {
+        /// The index given.
+        face: usize,
+        /// Input faces of the surface.
+        n_faces: usize,
+    },
+    /// A face lists an index that is negative or too large for a vertex index.
+    #[error("face {face}: a vertex index is negative or too large")]
+    BadIndex {
+        /// The face.
+        face: usize,
+    },
+    /// A field was fitted on another surface.
+    #[error("the field was fitted on another surface")]
+    ForeignField,
+}

@@ -1,0 +1,72 @@
+//! How a [`Surface`](crate::Surface) is fitted and evaluated.
+
+use dg_core::Parallelism;
+use mesh_blend::Method;
+use mesh_fit::{FitOptions, FitPreset};
+
+/// Options of a [`Surface`](crate::Surface), built in the workspace's builder style:
+///
+/// ```
+/// use nearly_smooth::{FitPreset, SurfaceOptions};
+/// let options = SurfaceOptions::default().with_preset(FitPreset::Quadric);
+/// assert_eq!(options.fit().preset(), Some(FitPreset::Quadric));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SurfaceOptions {
+    fit: FitOptions,
+    method: Method,
+    parallelism: Parallelism,
+}
+
+impl Default for SurfaceOptions {
+    /// The `jet4` fit, the blended (smooth) operators, in parallel.
+    fn default() -> Self {
+        Self {
+            fit: FitOptions::default(),
+            method: Method::Smooth,
+            parallelism: Parallelism::Rayon,
+        }
+    }
+}
+
+impl SurfaceOptions {
+    /// Fits with a named preset (`jet4` by default; [`FitPreset::ALL`] lists them, and
+    /// `"quadric".parse::<FitPreset>()` reads a name).
+    pub fn with_preset(self, preset: FitPreset) -> Self {
+        self.with_fit(preset.options())
+    }
+
+    /// Fits with these options (their parallelism is replaced by the surface's).
+    pub fn with_fit(mut self, fit: FitOptions) -> Self {
+        self.fit = fit;
+        self
+    }
+
+    /// Evaluates points with the blended patches ([`Method::Smooth`], the default) or by
+    /// linear interpolation of the vertex estimates ([`Method::Linear`], the baseline).
+    pub fn with_method(mut self, method: Method) -> Self {
+        self.method = method;
+        self
+    }
+
+    /// Runs whole-mesh work with rayon (the default) or sequentially; the results are the same.
+    pub fn with_parallelism(mut self, parallelism: Parallelism) -> Self {
+        self.parallelism = parallelism;
+        self
+    }
+
+    /// The fit options, with the surface's parallelism.
+    pub fn fit(&self) -> FitOptions {
+        self.fit.with_parallelism(self.parallelism)
+    }
+
+    /// The evaluation method.
+    pub fn method(&self) -> Method {
+        self.method
+    }
+
+    /// The parallelism of whole-mesh work.
+    pub fn parallelism(&self) -> Parallelism {
+        self.parallelism
+    }
+}
