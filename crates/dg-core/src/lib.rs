@@ -66,6 +66,8 @@ pub mod patch;
 pub mod polynomial;
 pub mod quadric;
 pub mod real;
+#[cfg(feature = "proptest")]
+pub mod strategies;
 pub mod surfaces;
 pub mod sym2;
 

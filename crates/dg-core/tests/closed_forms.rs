@@ -1,7 +1,8 @@
 //! Every operator against the closed forms of every analytic surface, at random parameters and
 //! random surface parameters.
 
-use crate::support::{in_box, unit_square, v3, vector};
+use crate::support::{unit_square, v3};
+use dg_core::strategies::{point_in, vector};
 use crate::{assert_close, assert_close_vec, for_each_real};
 use dg_core::*;
 use nalgebra::RealField;
@@ -14,7 +15,7 @@ pub fn check_surface<T: Real, S: AnalyticSurface<T>>(
     ab: (f64, f64),
     field: &Polynomial3<T>,
 ) {
-    let (s, t) = in_box(surface.sampling_domain(), ab);
+    let (s, t) = point_in(surface.sampling_domain(), ab);
     let jet = surface.jet(s, t);
     let g = JetGeometry::try_new(&jet).expect("analytic jets are regular in the sampling box");
     let (k1, k2) = surface.exact_principal_curvatures(s, t);
@@ -133,8 +134,8 @@ macro_rules! closed_form_tests {
             }
 
             #[test]
-            fn sphere(center in vector(2.0), r in 0.3..3.0f64, ab in unit_square(), c in vector(1.0)) {
-                check_surface(&Sphere::<$t>::new(v3(center), lit(r)), ab, &cubic_field(c));
+            fn sphere(s in dg_core::strategies::sphere::<$t>(), ab in unit_square(), c in vector(1.0)) {
+                check_surface(&s, ab, &cubic_field(c));
             }
 
             #[test]
@@ -143,13 +144,13 @@ macro_rules! closed_form_tests {
             }
 
             #[test]
-            fn torus(center in vector(2.0), big in 1.0..3.0f64, ratio in 0.1..0.8f64, ab in unit_square(), c in vector(1.0)) {
-                check_surface(&Torus::<$t>::new(v3(center), lit(big), lit(big * ratio)), ab, &cubic_field(c));
+            fn torus(torus in dg_core::strategies::torus::<$t>(), ab in unit_square(), c in vector(1.0)) {
+                check_surface(&torus, ab, &cubic_field(c));
             }
 
             #[test]
-            fn ellipsoid(center in vector(2.0), axes in [0.5..2.0f64, 0.5..2.0f64, 0.5..2.0f64], ab in unit_square(), c in vector(1.0)) {
-                check_surface(&Ellipsoid::<$t>::new(v3(center), v3(axes)), ab, &cubic_field(c));
+            fn ellipsoid(e in dg_core::strategies::ellipsoid::<$t>(), ab in unit_square(), c in vector(1.0)) {
+                check_surface(&e, ab, &cubic_field(c));
             }
 
             #[test]

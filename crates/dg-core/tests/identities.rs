@@ -1,6 +1,7 @@
 //! Identities: Δ1 = 0, Δx = −2Hn, div ∇f = Δf, spherical harmonics are eigenfunctions.
 
-use crate::support::{in_box, unit_square, v3, vector};
+use crate::support::{unit_square, v3};
+use dg_core::strategies::{point_in, vector};
 use crate::{assert_close, for_each_real};
 use dg_core::*;
 use proptest::prelude::*;
@@ -15,19 +16,19 @@ fn surfaces<T: Real>(center: Vector3<T>, r: T) -> Vec<Sampler<T>> {
     let helicoid = Helicoid::new(r);
     vec![
         Box::new(move |a, b| {
-            let (s, t) = in_box(torus.sampling_domain(), (a, b));
+            let (s, t) = point_in(torus.sampling_domain(), (a, b));
             (torus.jet(s, t), 1.0 / to_f64(r))
         }),
         Box::new(move |a, b| {
-            let (s, t) = in_box(ellipsoid.sampling_domain(), (a, b));
+            let (s, t) = point_in(ellipsoid.sampling_domain(), (a, b));
             (ellipsoid.jet(s, t), 10.0 / to_f64(r))
         }),
         Box::new(move |a, b| {
-            let (s, t) = in_box(saddle.sampling_domain(), (a, b));
+            let (s, t) = point_in(saddle.sampling_domain(), (a, b));
             (saddle.jet(s, t), 10.0 * to_f64(r))
         }),
         Box::new(move |a, b| {
-            let (s, t) = in_box(helicoid.sampling_domain(), (a, b));
+            let (s, t) = point_in(helicoid.sampling_domain(), (a, b));
             (helicoid.jet(s, t), 1.0 / to_f64(r))
         }),
     ]
@@ -77,7 +78,7 @@ macro_rules! identity_tests {
             #[test]
             fn spherical_harmonics_are_eigenfunctions(r in 0.3..3.0f64, ab in unit_square(), l in 1u32..=4) {
                 let sphere = Sphere::<$t>::new(Vector3::zeros(), lit(r));
-                let (s, t) = in_box(sphere.sampling_domain(), ab);
+                let (s, t) = point_in(sphere.sampling_domain(), ab);
                 let jet = sphere.jet(s, t);
                 let g = JetGeometry::try_new(&jet).unwrap();
                 let eigenvalue = -lit::<$t>(f64::from(l * (l + 1))) / lit::<$t>(r * r);

@@ -1,6 +1,7 @@
 //! Invariance under reparametrization, rigid motion and scaling.
 
-use crate::support::{in_box, rotation, unit_square, v3, vector};
+use crate::support::{rotation, unit_square, v3};
+use dg_core::strategies::{point_in, vector};
 use crate::{assert_close, assert_close_vec, for_each_real};
 use dg_core::*;
 use proptest::prelude::*;
@@ -21,7 +22,7 @@ macro_rules! invariance_tests {
                 let det = to_f64(a.determinant());
                 prop_assume!(det.abs() > 0.2);
                 let surface = Ellipsoid::<$t>::new(Vector3::zeros(), v3(axes));
-                let (s, t) = in_box(surface.sampling_domain(), ab);
+                let (s, t) = point_in(surface.sampling_domain(), ab);
                 let inv = a.try_inverse().unwrap();
                 // Choose the new parameters so that they land on (s, t).
                 let origin = Vector2::new(s, t) - a * Vector2::new(lit(0.3), lit(-0.2));
@@ -55,7 +56,7 @@ macro_rules! invariance_tests {
                 let torus = Torus::<$t>::new(Vector3::zeros(), lit(big), lit(big * ratio));
                 let rot = rotation::<$t>(angles[0], angles[1], angles[2]);
                 let moved = Transformed::new(torus, rot, v3(shift), lit::<$t>(lambda));
-                let (s, t) = in_box(torus.sampling_domain(), ab);
+                let (s, t) = point_in(torus.sampling_domain(), ab);
                 let field = QuadraticField::new(d.map(lit::<$t>));
                 let fj = field.field_jet(s, t);
                 let (g0, g1) = (JetGeometry::try_new(&torus.jet(s, t)).unwrap(), JetGeometry::try_new(&moved.jet(s, t)).unwrap());

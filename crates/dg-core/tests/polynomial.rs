@@ -2,7 +2,8 @@
 //! polynomials differentiated by `Polynomial3` (power rule in R³), rigid motions of the frame,
 //! and a change of the basis scale.
 
-use crate::support::{rotation, v3, vector};
+use crate::support::{rotation, v3};
+use dg_core::strategies::vector;
 use crate::{assert_close, assert_close_vec, for_each_real};
 use dg_core::*;
 use proptest::prelude::*;
@@ -31,7 +32,7 @@ fn identity_frame<T: Real>() -> [Vector3<T>; 3] {
 }
 
 fn coefficients() -> impl Strategy<Value = Vec<f64>> {
-    proptest::collection::vec(-1.0..1.0f64, MAX_MONOMIALS)
+    dg_core::strategies::coefficients(MAX_MONOMIALS, 1.0)
 }
 
 macro_rules! polynomial_tests {

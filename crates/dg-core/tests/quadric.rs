@@ -1,19 +1,12 @@
 //! Quadrics: closed-form affine composition against direct evaluation, jets, blending.
 
-use crate::support::{v3, vector};
+use crate::support::v3;
 use crate::{assert_close, assert_close_vec, for_each_real};
 use dg_core::*;
 use proptest::prelude::*;
 
 fn coefficients() -> impl Strategy<Value = [[f64; 3]; 6]> {
-    [
-        vector(2.0),
-        vector(2.0),
-        vector(2.0),
-        vector(2.0),
-        vector(2.0),
-        vector(2.0),
-    ]
+    dg_core::strategies::quadric_coefficients(2.0)
 }
 
 fn map<T: Real>(m: [f64; 6]) -> AffineMap2<T> {

@@ -64,23 +64,10 @@ pub fn rotation<T: Real>(a: f64, b: f64, c: f64) -> Matrix3<T> {
     r.matrix().map(lit)
 }
 
-/// A vector with components in `[-range, range]`.
-pub fn vector(range: f64) -> impl Strategy<Value = [f64; 3]> {
-    [-range..range, -range..range, -range..range]
-}
-
-/// A point of `[0, 1]²` mapped into a surface's sampling box.
+/// A point of `[0, 1]²`, mapped into a surface's sampling box by
+/// [`dg_core::strategies::point_in`].
 pub fn unit_square() -> impl Strategy<Value = (f64, f64)> {
     (0.0..1.0f64, 0.0..1.0f64)
-}
-
-/// Maps `(a, b) ∈ [0,1]²` into the box `(lo, hi)`.
-pub fn in_box<T: Real>(domain: ([T; 2], [T; 2]), ab: (f64, f64)) -> (T, T) {
-    let (lo, hi) = domain;
-    (
-        lo[0] + (hi[0] - lo[0]) * lit(ab.0),
-        lo[1] + (hi[1] - lo[1]) * lit(ab.1),
-    )
 }
 
 /// Converts an array to a vector of `T`.

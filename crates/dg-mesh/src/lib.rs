@@ -90,6 +90,8 @@ mod mesh;
 pub mod polar;
 mod scratch;
 pub mod stencil;
+#[cfg(feature = "proptest")]
+pub mod strategies;
 mod surface_point;
 pub mod tangent;
 mod topology;

@@ -6,6 +6,7 @@ use crate::topology::check_topology_invariants;
 use dg_core::Vector3;
 use dg_mesh::polar::PolarCoordinates;
 use dg_mesh::{TriMesh, VertexId, generators};
+use dg_mesh::strategies::{plane_mesh, relabelling, torus_mesh};
 use proptest::prelude::*;
 
 proptest! {
@@ -36,36 +37,14 @@ proptest! {
     /// Relabelling a torus or a disc keeps χ, genus, boundary loops, valences and the
     /// polar angle sums.
     #[test]
-    fn relabelling_is_invariant(seed in 0u64..1000, which in 0usize..2, rotations in prop::collection::vec(0usize..3, 1..8)) {
+    fn relabelling_is_invariant(seed in 0u64..1000, which in 0usize..2, relabel in relabelling()) {
         let mesh = if which == 0 {
             generators::torus::<f64>(1.0, 0.4, 9, 5).unwrap()
         } else {
             generators::planar_delaunay::<f64>(40, seed, 1.0, 1.0).unwrap()
         };
         let n = mesh.n_vertices();
-        // A deterministic pseudo-random permutation from the seed.
-        let mut perm: Vec<u32> = (0..n as u32).collect();
-        let mut state = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        for i in (1..n).rev() {
-            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            perm.swap(i, (state >> 33) as usize % (i + 1));
-        }
-        let mut positions = vec![Vector3::zeros(); n];
-        for (old, &new) in perm.iter().enumerate() {
-            positions[new as usize] = mesh.positions()[old];
-        }
-        let mut faces: Vec<[u32; 3]> = mesh
-            .faces()
-            .iter()
-            .enumerate()
-            .map(|(i, f)| {
-                let r = rotations[i % rotations.len()];
-                let g = f.map(|v| perm[v as usize]);
-                [g[r], g[(r + 1) % 3], g[(r + 2) % 3]]
-            })
-            .collect();
-        faces.reverse();
-        let relabelled = TriMesh::try_new(positions, faces).unwrap();
+        let (relabelled, perm) = relabel.apply(&mesh).unwrap();
         check_topology_invariants(&relabelled);
         let (a, b) = (mesh.topology(), relabelled.topology());
         prop_assert_eq!(a.euler_characteristic(), b.euler_characteristic());
@@ -88,6 +67,33 @@ proptest! {
                 let shift = fb.iter().position(|&w| w == fa[0]).unwrap();
                 let rotated: Vec<u32> = (0..fb.len()).map(|k| fb[(k + shift) % fb.len()]).collect();
                 prop_assert_eq!(&fa, &rotated);
+            }
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(16))]
+
+    /// Sampled tori: genus 1, and every vertex on the torus it samples (implicit equation).
+    #[test]
+    fn sampled_tori_lie_on_their_torus((mesh, torus) in torus_mesh::<f64>()) {
+        prop_assert_eq!(mesh.topology().genus(), Some(1));
+        for p in mesh.positions() {
+            let ring = (p.x.hypot(p.y) - torus.major).hypot(p.z);
+            prop_assert!((ring - torus.minor).abs() < 1e-12 * torus.major);
+        }
+    }
+
+    /// Jittered planes are flat discs: every interior vertex has an angle sum of 2π.
+    #[test]
+    fn sampled_planes_are_flat(mesh in plane_mesh::<f64>()) {
+        prop_assert_eq!(mesh.topology().euler_characteristic(), 1);
+        let intrinsic = dg_mesh::IntrinsicGeometry::new(&mesh);
+        for v in 0..mesh.n_vertices() as u32 {
+            if !mesh.topology().is_boundary_vertex(VertexId(v)) {
+                let sum = intrinsic.angle_sum(VertexId(v));
+                prop_assert!((sum - std::f64::consts::TAU).abs() < 1e-12);
             }
         }
     }
