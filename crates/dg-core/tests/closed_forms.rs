@@ -2,8 +2,8 @@
 //! random surface parameters.
 
 use crate::support::{unit_square, v3};
-use dg_core::strategies::{point_in, vector};
 use crate::{assert_close, assert_close_vec, for_each_real};
+use dg_core::strategies::{point_in, vector};
 use dg_core::*;
 use nalgebra::RealField;
 use proptest::prelude::*;

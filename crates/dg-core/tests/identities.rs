@@ -1,8 +1,8 @@
 //! Identities: Δ1 = 0, Δx = −2Hn, div ∇f = Δf, spherical harmonics are eigenfunctions.
 
 use crate::support::{unit_square, v3};
-use dg_core::strategies::{point_in, vector};
 use crate::{assert_close, for_each_real};
+use dg_core::strategies::{point_in, vector};
 use dg_core::*;
 use proptest::prelude::*;
 

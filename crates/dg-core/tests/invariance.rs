@@ -1,8 +1,8 @@
 //! Invariance under reparametrization, rigid motion and scaling.
 
 use crate::support::{rotation, unit_square, v3};
-use dg_core::strategies::{point_in, vector};
 use crate::{assert_close, assert_close_vec, for_each_real};
+use dg_core::strategies::{point_in, vector};
 use dg_core::*;
 use proptest::prelude::*;
 

@@ -3,8 +3,8 @@
 //! and a change of the basis scale.
 
 use crate::support::{rotation, v3};
-use dg_core::strategies::vector;
 use crate::{assert_close, assert_close_vec, for_each_real};
+use dg_core::strategies::vector;
 use dg_core::*;
 use proptest::prelude::*;
 

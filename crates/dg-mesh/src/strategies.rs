@@ -35,14 +35,20 @@ pub fn sphere_mesh<T: Real>() -> impl Strategy<Value = (TriMesh<T>, Sphere<T>)> 
 /// A jittered grid torus about the z axis (major radius in `[1, 5)`, minor 20–60% of it,
 /// 12–40 × 6–20 vertices, jitter up to 0.3 cells), with the torus it samples.
 pub fn torus_mesh<T: Real>() -> impl Strategy<Value = (TriMesh<T>, Torus<T>)> {
-    (1.0..5.0f64, 0.2..0.6f64, 12usize..40, 6usize..20, 0.0..0.3f64, any::<u64>()).prop_map(
-        |(big, ratio, nu, nv, amplitude, seed)| {
+    (
+        1.0..5.0f64,
+        0.2..0.6f64,
+        12usize..40,
+        6usize..20,
+        0.0..0.3f64,
+        any::<u64>(),
+    )
+        .prop_map(|(big, ratio, nu, nv, amplitude, seed)| {
             let (big, small) = (lit::<T>(big), lit::<T>(big * ratio));
             let mesh = generators::torus_with(big, small, nu, nv, &Jitter::new(amplitude, seed))
                 .expect("the parameters are in range");
             (mesh, Torus::new(Vector3::zeros(), big, small))
-        },
-    )
+        })
 }
 
 /// A jittered planar grid of `[0, 1]²` (4–30 vertices a side, jitter up to 0.3 cells).

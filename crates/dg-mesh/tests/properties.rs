@@ -5,8 +5,8 @@
 use crate::topology::check_topology_invariants;
 use dg_core::Vector3;
 use dg_mesh::polar::PolarCoordinates;
-use dg_mesh::{TriMesh, VertexId, generators};
 use dg_mesh::strategies::{plane_mesh, relabelling, torus_mesh};
+use dg_mesh::{TriMesh, VertexId, generators};
 use proptest::prelude::*;
 
 proptest! {
