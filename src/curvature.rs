@@ -150,7 +150,7 @@ impl<T: Real> Surface<T> {
         let points = self.mesh_points(points)?;
         let geometry = self
             .evaluator()?
-            .geometry_batch(&points, self.options().parallelism());
+            .geometry_batch(&points, self.options().parallelism);
         Ok(Curvatures::from_rows(
             geometry.iter().map(|g| g.as_ref().ok().map(Row::of)),
         ))

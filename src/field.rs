@@ -132,7 +132,7 @@ impl<T: Real> Surface<T> {
         let results = self.evaluator()?.evaluate_batch(
             &points,
             &[field.patches.as_slice()],
-            self.options().parallelism(),
+            self.options().parallelism,
         )?;
         Ok(FieldEvaluation::from_rows(
             results

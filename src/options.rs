@@ -9,13 +9,18 @@ use mesh_fit::{FitOptions, FitPreset};
 /// ```
 /// use nearly_smooth::{FitPreset, SurfaceOptions};
 /// let options = SurfaceOptions::default().with_preset(FitPreset::Quadric);
-/// assert_eq!(options.fit().preset(), Some(FitPreset::Quadric));
+/// assert_eq!(options.fit.preset(), Some(FitPreset::Quadric));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct SurfaceOptions {
-    fit: FitOptions,
-    method: Method,
-    parallelism: Parallelism,
+    /// The vertex fits (default: the `jet4` preset). Their own parallelism is replaced by
+    /// [`parallelism`](Self::parallelism).
+    pub fit: FitOptions,
+    /// The evaluation at points (default: [`Method::Smooth`], the blended patches).
+    pub method: Method,
+    /// Whole-mesh work with rayon (the default) or sequentially; the results are the same.
+    pub parallelism: Parallelism,
 }
 
 impl Default for SurfaceOptions {
@@ -32,11 +37,13 @@ impl Default for SurfaceOptions {
 impl SurfaceOptions {
     /// Fits with a named preset (`jet4` by default; [`FitPreset::ALL`] lists them, and
     /// `"quadric".parse::<FitPreset>()` reads a name).
+    #[must_use]
     pub fn with_preset(self, preset: FitPreset) -> Self {
         self.with_fit(preset.options())
     }
 
     /// Fits with these options (their parallelism is replaced by the surface's).
+    #[must_use]
     pub fn with_fit(mut self, fit: FitOptions) -> Self {
         self.fit = fit;
         self
@@ -44,29 +51,21 @@ impl SurfaceOptions {
 
     /// Evaluates points with the blended patches ([`Method::Smooth`], the default) or by
     /// linear interpolation of the vertex estimates ([`Method::Linear`], the baseline).
+    #[must_use]
     pub fn with_method(mut self, method: Method) -> Self {
         self.method = method;
         self
     }
 
     /// Runs whole-mesh work with rayon (the default) or sequentially; the results are the same.
+    #[must_use]
     pub fn with_parallelism(mut self, parallelism: Parallelism) -> Self {
         self.parallelism = parallelism;
         self
     }
 
-    /// The fit options, with the surface's parallelism.
-    pub fn fit(&self) -> FitOptions {
+    /// The fit options with the surface's parallelism.
+    pub(crate) fn fit_options(&self) -> FitOptions {
         self.fit.with_parallelism(self.parallelism)
-    }
-
-    /// The evaluation method.
-    pub fn method(&self) -> Method {
-        self.method
-    }
-
-    /// The parallelism of whole-mesh work.
-    pub fn parallelism(&self) -> Parallelism {
-        self.parallelism
     }
 }

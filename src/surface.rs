@@ -102,7 +102,7 @@ impl<T: Real> Surface<T> {
         input: InputMap,
         options: &SurfaceOptions,
     ) -> Result<Self, SurfaceError> {
-        let fit = mesh_fit::fit_mesh_with(&mesh, &options.fit())?;
+        let fit = mesh_fit::fit_mesh_with(&mesh, &options.fit_options())?;
         let corners = FaceCorners::from_patches(&mesh, fit.patches(), fit.polar())?;
         Ok(Self {
             mesh,
@@ -153,7 +153,7 @@ impl<T: Real> Surface<T> {
             &self.mesh,
             &self.corners,
             self.fit.patches(),
-            self.options.method(),
+            self.options.method,
         )?)
     }
 
