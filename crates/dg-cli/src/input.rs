@@ -45,32 +45,71 @@ fn parse_finite(text: &str, line: usize, expected: &'static str) -> Result<f64, 
     }
 }
 
-/// Parses a vertex-values file: one number per line in vertex order; blank lines and `#`
-/// comments are ignored.
+/// Removes a UTF-8 byte-order mark (as spreadsheet programs write) from the start of a file.
+fn strip_bom(text: &str) -> &str {
+    text.strip_prefix('\u{feff}').unwrap_or(text)
+}
+
+/// Whether `line` is a column name (a header), not a value: it does not parse as a number,
+/// starts with a letter or `_`, and is one column (no comma).
+fn is_column_name(line: &str) -> bool {
+    line.parse::<f64>().is_err()
+        && line.starts_with(|c: char| c.is_alphabetic() || c == '_')
+        && !line.contains(',')
+}
+
+/// Parses a vertex-values file: one number per line in vertex order, optionally after a
+/// one-column header line (such as the `distance` that `dg geodesic` writes) and a UTF-8
+/// byte-order mark; blank lines and `#` comments are ignored. `inf`, `-inf` and `nan` (any
+/// case) are read as such — `dg geodesic` writes `inf` for vertices no source reaches; the
+/// operators that need such a value are then NaN, and the commands say so.
 ///
 /// # Errors
-/// [`InputError::Malformed`] for a line that is not one number, [`InputError::NonFinite`] for
-/// NaN or infinity, [`InputError::Empty`] if there is no value at all.
+/// [`InputError::Malformed`] for a line that is not one number (other than the header),
+/// [`InputError::Empty`] if there is no value at all.
 ///
 /// # Example
 /// ```
 /// let v = dg_cli::input::parse_vertex_values("# height\n0.5\n\n-1e-3  # last\n")?;
 /// assert_eq!(v, vec![0.5, -1e-3]);
+/// // The output of `dg geodesic`, with a byte-order mark as a spreadsheet would add.
+/// let d = dg_cli::input::parse_vertex_values("\u{feff}distance\n0\n1.5\ninf\n")?;
+/// assert_eq!(d, vec![0.0, 1.5, f64::INFINITY]);
 /// # Ok::<(), dg_cli::InputError>(())
 /// ```
 pub fn parse_vertex_values(text: &str) -> Result<Vec<f64>, InputError> {
     let mut values = Vec::new();
-    for (i, raw) in text.lines().enumerate() {
+    let mut first = true;
+    for (i, raw) in strip_bom(text).lines().enumerate() {
         let line = content(raw);
         if line.is_empty() {
             continue;
         }
-        values.push(parse_finite(line, i + 1, "one number")?);
+        let is_header = first && is_column_name(line);
+        first = false;
+        if is_header {
+            continue;
+        }
+        let v: f64 = line.parse().map_err(|_| InputError::Malformed {
+            line: i + 1,
+            expected: if values.is_empty() {
+                "one number (or a one-column header such as `distance`)"
+            } else {
+                "one number"
+            },
+            found: snippet(line),
+        })?;
+        values.push(v);
     }
     if values.is_empty() {
         return Err(InputError::Empty { what: "values" });
     }
     Ok(values)
+}
+
+/// The number of values that are not finite (NaN or infinite).
+pub fn count_non_finite(values: &[f64]) -> usize {
+    values.iter().filter(|v| !v.is_finite()).count()
 }
 
 /// Checks that there is one value per vertex.
@@ -88,13 +127,15 @@ pub fn check_value_count(values: &[f64], n_vertices: usize) -> Result<(), InputE
     }
 }
 
-/// Parses a samples file: the header `face,alpha,beta`, then one `face,alpha,beta` row per
-/// sample (white space around fields allowed; blank lines and `#` comments ignored). Whether
-/// the face exists and the weights are inside it is checked against the mesh by the caller.
+/// Parses a samples file: the header `face,alpha,beta` (after an optional UTF-8 byte-order
+/// mark), then one `face,alpha,beta` row per sample (white space around fields allowed; blank
+/// lines and `#` comments ignored). Whether the face exists and the weights are inside it is
+/// checked against the mesh by the caller.
 ///
 /// # Errors
 /// [`InputError::Empty`] without header, [`InputError::BadHeader`], [`InputError::Malformed`]
-/// for a row without three fields or with a bad number, [`InputError::NonFinite`].
+/// for a row without three fields or with a bad number, [`InputError::NonFinite`] for an
+/// `inf` or `nan` weight (no point of a face has one).
 ///
 /// # Example
 /// ```
@@ -104,7 +145,7 @@ pub fn check_value_count(values: &[f64], n_vertices: usize) -> Result<(), InputE
 /// # Ok::<(), dg_cli::InputError>(())
 /// ```
 pub fn parse_samples(text: &str) -> Result<Vec<Sample>, InputError> {
-    let mut lines = text
+    let mut lines = strip_bom(text)
         .lines()
         .enumerate()
         .map(|(i, l)| (i + 1, content(l)))
@@ -374,18 +415,10 @@ mod tests {
             parse_vertex_values("1 2\n").unwrap_err(),
             InputError::Malformed {
                 line: 1,
-                expected: "one number",
+                expected: "one number (or a one-column header such as `distance`)",
                 found: "1 2".into()
             }
         );
-        assert!(matches!(
-            parse_vertex_values("1\nNaN\n"),
-            Err(InputError::NonFinite { line: 2, .. })
-        ));
-        assert!(matches!(
-            parse_vertex_values("inf"),
-            Err(InputError::NonFinite { line: 1, .. })
-        ));
         assert_eq!(
             parse_vertex_values("# only\n\n"),
             Err(InputError::Empty { what: "values" })
@@ -397,6 +430,71 @@ mod tests {
                 expected: 3
             })
         );
+    }
+
+    #[test]
+    fn vertex_values_take_a_bom_a_header_and_non_finite_values() {
+        // What `dg geodesic` writes (the header and `inf` for unreachable vertices), as a
+        // spreadsheet saves it (byte-order mark, CRLF).
+        let v = parse_vertex_values("\u{feff}distance\r\n0\r\n0.25\r\ninf\r\n").unwrap();
+        assert_eq!(v, vec![0.0, 0.25, f64::INFINITY]);
+        // The byte-order mark alone, and before a value.
+        assert_eq!(
+            parse_vertex_values("\u{feff}2\n3\n").unwrap(),
+            vec![2.0, 3.0]
+        );
+        // Every spelling Rust writes or reads: inf, -inf, NaN, infinity, any case.
+        let v = parse_vertex_values("f\n-inf\nNaN\nnan\nInfinity\n1e308\n").unwrap();
+        assert_eq!(v[0], f64::NEG_INFINITY);
+        assert!(v[1].is_nan() && v[2].is_nan());
+        assert_eq!(v[3], f64::INFINITY);
+        assert_eq!(count_non_finite(&v), 4);
+        // A header after a comment is still the first line of content.
+        assert_eq!(
+            parse_vertex_values("# from dg\nvalue\n7\n").unwrap(),
+            vec![7.0]
+        );
+        // Only the first line may be a header; a second name is an error on its line.
+        assert!(matches!(
+            parse_vertex_values("distance\n1\nother\n"),
+            Err(InputError::Malformed { line: 3, .. })
+        ));
+        assert!(matches!(
+            parse_vertex_values("a\nb\n"),
+            Err(InputError::Malformed { line: 2, .. })
+        ));
+        // A header without values, a several-column header, a number with garbage.
+        assert_eq!(
+            parse_vertex_values("distance\n"),
+            Err(InputError::Empty { what: "values" })
+        );
+        assert!(matches!(
+            parse_vertex_values("x,y\n1,2\n"),
+            Err(InputError::Malformed { line: 1, .. })
+        ));
+        assert!(matches!(
+            parse_vertex_values("1.0.0\n"),
+            Err(InputError::Malformed { line: 1, .. })
+        ));
+    }
+
+    #[test]
+    fn samples_take_a_bom_but_no_non_finite_weights() {
+        let s = parse_samples("\u{feff}face,alpha,beta\r\n2,0.5,0.25\r\n").unwrap();
+        assert_eq!(
+            s,
+            vec![Sample {
+                face: 2,
+                alpha: 0.5,
+                beta: 0.25
+            }]
+        );
+        for bad in ["inf", "-inf", "NaN"] {
+            assert!(matches!(
+                parse_samples(&format!("face,alpha,beta\n1,{bad},0\n")),
+                Err(InputError::NonFinite { line: 2, .. })
+            ));
+        }
     }
 
     #[test]

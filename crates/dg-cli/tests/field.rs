@@ -34,7 +34,12 @@ fn a_quadratic_field_on_a_flat_grid_is_reproduced_exactly() {
     assert!(faces.len() >= 20);
     let samples = write_text(dir.path(), "s.csv", &text);
     let h = 1.0 / n as f64;
-    for method in ["smooth", "linear"] {
+    // Every fit reproduces quadratics on a plane (the paper's 1-ring quadric needs valence
+    // ≥ 5: the grid's inner vertices have 6).
+    for (fit, method) in ["jet4", "jet3", "quadric", "paper"]
+        .into_iter()
+        .flat_map(|fit| [(fit, "smooth"), (fit, "linear")])
+    {
         let out = ok(&dg(&[
             "field",
             s(&mesh),
@@ -44,6 +49,8 @@ fn a_quadratic_field_on_a_flat_grid_is_reproduced_exactly() {
             s(&samples),
             "--method",
             method,
+            "--fit",
+            fit,
         ]));
         let cols = parse_csv(&out, HEADER);
         assert_eq!(cols[0].len(), 3 * faces.len());
@@ -53,7 +60,7 @@ fn a_quadratic_field_on_a_flat_grid_is_reproduced_exactly() {
             let e = |got: f64, want: f64, k: i32| {
                 assert!(
                     (got - want).abs() <= derivative_round_off(k, h),
-                    "{method} row {i}: {got} vs {want}"
+                    "{fit} {method} row {i}: {got} vs {want}"
                 );
             };
             // The baseline interpolates the values linearly (not exact for a quadratic);
@@ -158,4 +165,84 @@ fn laplacian_of_a_spherical_harmonic_converges_to_the_closed_form() {
             assert!(cols[7][i] <= cols[8][i], "hess_min <= hess_max");
         }
     }
+}
+
+#[test]
+fn geodesic_csv_output_reads_back_as_values() {
+    // `dg geodesic -o d.csv` writes the header `distance` and shortest round-trip numbers, so
+    // `dg field --values d.csv` sees exactly the distances `dg field --geodesic` computes.
+    let dir = tempfile::tempdir().unwrap();
+    let (mesh, _, _, _) = icosphere_file(dir.path(), 2, 1.0);
+    let csv = dir.path().join("d.csv");
+    ok(&dg(&[
+        "geodesic",
+        s(&mesh),
+        "--source",
+        "0,5",
+        "-o",
+        s(&csv),
+    ]));
+    let direct = ok(&dg(&["field", s(&mesh), "--geodesic", "0,5"]));
+    let read_back = dg(&["field", s(&mesh), "--values", s(&csv)]);
+    assert_eq!(ok(&read_back), direct);
+    assert_eq!(stderr(&read_back), "", "no note for finite values");
+    // The same file as a spreadsheet saves it: a byte-order mark and CRLF line ends.
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let bom = write_text(
+        dir.path(),
+        "bom.csv",
+        &format!("\u{feff}{}", text.replace('\n', "\r\n")),
+    );
+    assert_eq!(ok(&dg(&["field", s(&mesh), "--values", s(&bom)])), direct);
+    // Standard output of dg geodesic is the same table.
+    let piped = write_text(
+        dir.path(),
+        "piped.csv",
+        &ok(&dg(&["geodesic", s(&mesh), "--source", "0,5"])),
+    );
+    assert_eq!(ok(&dg(&["field", s(&mesh), "--values", s(&piped)])), direct);
+}
+
+#[test]
+fn infinite_distances_read_back_give_nan_only_where_they_reach() {
+    // Two octahedra, the source on the first: dg geodesic writes `inf` for the second. Read
+    // back as a field, the first component's operators are finite and the second's NaN,
+    // with a note, and the command succeeds.
+    let dir = tempfile::tempdir().unwrap();
+    let (mut p, mut f) = octahedron();
+    let (q, g) = octahedron();
+    p.extend(q.iter().map(|x| [x[0] + 5.0, x[1], x[2]]));
+    f.extend(g.iter().map(|t| t.map(|v| v + 6)));
+    let mesh = write_obj(dir.path(), "two.obj", &p, &f);
+    let csv = dir.path().join("d.csv");
+    ok(&dg(&["geodesic", s(&mesh), "--source", "4", "-o", s(&csv)]));
+    assert!(std::fs::read_to_string(&csv).unwrap().contains("inf"));
+    let o = dg(&["field", s(&mesh), "--values", s(&csv), "--fit", "quadric"]);
+    let cols = parse_csv(&ok(&o), HEADER);
+    for i in 0..12 {
+        let finite = cols[3..].iter().all(|c| c[i].is_finite());
+        assert_eq!(finite, i < 6, "row {i}");
+    }
+    // At the source the distance is 0 and its neighbours are one edge (√2) away.
+    assert_eq!(cols[3][4], 0.0);
+    assert!((cols[3][0] - 2f64.sqrt()).abs() <= round_off(1.0));
+    let err = stderr(&o);
+    assert!(err.contains("6 values are not finite"), "{err}");
+    assert!(err.contains("d.csv"), "{err}");
+    // Quiet silences the notes, not the result.
+    let quiet = dg(&["--quiet", "field", s(&mesh), "--values", s(&csv)]);
+    assert!(quiet.status.success() && stderr(&quiet).is_empty());
+    // A NaN written by hand behaves the same; a word that is not a number is still an error.
+    let mut text = String::from("f\n");
+    for i in 0..12 {
+        text.push_str(if i == 7 { "NaN\n" } else { "1\n" });
+    }
+    let nan = write_text(dir.path(), "nan.txt", &text);
+    let cols = parse_csv(&ok(&dg(&["field", s(&mesh), "--values", s(&nan)])), HEADER);
+    assert!(cols[9][0].is_finite() && cols[9][7].is_nan());
+    let bad = write_text(dir.path(), "bad.txt", &text.replace("NaN", "n/a"));
+    bad_input(
+        &dg(&["field", s(&mesh), "--values", s(&bad)]),
+        &["bad.txt", "line 9"],
+    );
 }

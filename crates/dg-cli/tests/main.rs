@@ -6,6 +6,7 @@ mod curvature;
 mod demo;
 mod errors;
 mod field;
+mod fit;
 mod geodesic;
 mod info;
 mod render;

@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use clap::{ArgGroup, Args, Parser, Subcommand, ValueEnum};
 use dg_cli::input::{self, Quantity, Sample};
+use mesh_fit::FitPreset;
 
 /// Nearly smooth differential operators on triangle meshes: curvature, geodesic distance,
 /// gradients, Hessians and Laplacians at any point, and pictures of them.
@@ -36,8 +37,8 @@ pub enum Command {
     ///
     /// Columns: x,y,z,nx,ny,nz,K,H,k1,k2,d1x,d1y,d1z,d2x,d2y,d2z,g11,g12,g22 (point on the
     /// smooth surface, unit normal, curvatures with k1 >= k2, principal directions, metric in
-    /// the triangle frame). At vertices (no --at) both methods give the vertex quadric's values
-    /// and the metric of the vertex quadric in its polar domain.
+    /// the triangle frame). At vertices (no --at) both methods give the vertex patch's values
+    /// and its metric in the fit's domain (tangent plane for the jets, polar for the quadrics).
     Curvature(CurvatureArgs),
     /// Exact polyhedral geodesic distance from source vertices or surface points, per vertex.
     Geodesic(GeodesicArgs),
@@ -60,10 +61,30 @@ pub enum Command {
 /// How operators are evaluated between vertices.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Method {
-    /// Blended vertex quadrics (the paper's method).
+    /// Blended vertex patches (the paper's method).
     Smooth,
     /// Vertex estimates interpolated linearly (the paper's baseline).
     Linear,
+}
+
+/// The vertex fit, by preset name (`--fit NAME`).
+#[derive(Clone, Copy, Debug, Args)]
+pub struct FitArg {
+    /// The vertex fit: jet4 (the default: degree-4 height jet on the 3-ring, tangent plane,
+    /// Gaussian weights, degree-2 fallbacks), jet3 (degree 3, 2-ring), quadric (log-map
+    /// quadric, 2-ring, Gaussian weights) or paper (the paper's 1-ring quadric, unweighted).
+    #[arg(long = "fit", value_name = "NAME", value_parser = fit_preset, default_value = "jet4")]
+    pub preset: FitPreset,
+}
+
+/// The names of the presets, as a list for messages: `jet4, jet3, quadric, paper`.
+pub fn preset_names() -> String {
+    FitPreset::ALL.map(|p| p.name()).join(", ")
+}
+
+fn fit_preset(text: &str) -> Result<FitPreset, String> {
+    text.parse::<FitPreset>()
+        .map_err(|_| format!("unknown fit {text:?}; the fits are {}", preset_names()))
 }
 
 /// `dg info`.
@@ -72,6 +93,9 @@ pub struct InfoArgs {
     /// The mesh file.
     #[arg(value_name = "MESH")]
     pub mesh: PathBuf,
+    /// The fit whose fallbacks are counted.
+    #[command(flatten)]
+    pub fit: FitArg,
 }
 
 /// `dg curvature`.
@@ -89,6 +113,9 @@ pub struct CurvatureArgs {
     /// Output: .csv, .ply (per-vertex only), or - for standard output (the default).
     #[arg(short = 'o', long = "output", value_name = "OUT")]
     pub out: Option<String>,
+    /// The vertex fit.
+    #[command(flatten)]
+    pub fit: FitArg,
 }
 
 /// A list of vertices `V[,V...]`.
@@ -145,6 +172,9 @@ pub struct FieldArgs {
     /// Output: .csv, .ply (per-vertex only), or - for standard output (the default).
     #[arg(short = 'o', long = "output", value_name = "OUT")]
     pub out: Option<String>,
+    /// The vertex fit.
+    #[command(flatten)]
+    pub fit: FitArg,
 }
 
 /// `dg sample`.
@@ -180,6 +210,9 @@ pub struct ReconstructArgs {
     /// Output mesh: .ply or .obj.
     #[arg(short = 'o', long = "output", value_name = "OUT.ply|OUT.obj", value_parser = mesh_output)]
     pub out: PathBuf,
+    /// The vertex fit.
+    #[command(flatten)]
+    pub fit: FitArg,
 }
 
 fn mesh_output(text: &str) -> Result<PathBuf, String> {
@@ -300,6 +333,9 @@ pub struct RenderArgs {
     /// Output PNG file.
     #[arg(short = 'o', long = "output", value_name = "OUT.png", value_parser = png_output)]
     pub out: PathBuf,
+    /// The vertex fit.
+    #[command(flatten)]
+    pub fit: FitArg,
 }
 
 /// `dg demo`.
@@ -316,6 +352,9 @@ pub struct DemoArgs {
     /// Smaller meshes and pictures (for tests).
     #[arg(long, hide = true)]
     pub quick: bool,
+    /// The vertex fit.
+    #[command(flatten)]
+    pub fit: FitArg,
 }
 
 #[cfg(test)]
@@ -345,11 +384,36 @@ mod tests {
             "dg demo",
             "dg --quiet --threads 2 demo -o x",
             "dg demo --quiet --threads 1",
+            "dg curvature m.obj --fit jet3",
+            "dg field m.obj --geodesic 0 --fit quadric --method linear",
+            "dg render m.obj --quantity K --fit paper -o a.png",
+            "dg reconstruct m.obj --subdivisions 2 --fit jet4 -o r.ply",
+            "dg demo --fit quadric",
+            "dg info m.obj --fit jet3",
         ] {
             let args: Vec<&str> = line.split_whitespace().collect();
             if let Err(e) = Cli::try_parse_from(&args) {
                 panic!("{line}: {e}");
             }
+        }
+    }
+
+    #[test]
+    fn fit_defaults_to_jet4_and_takes_every_preset_name() {
+        let parse = |line: &str| {
+            let args: Vec<&str> = line.split_whitespace().collect();
+            match Cli::try_parse_from(&args).unwrap().command {
+                Command::Curvature(a) => a.fit.preset,
+                other => panic!("{other:?}"),
+            }
+        };
+        assert_eq!(parse("dg curvature m.obj"), FitPreset::Jet4);
+        for p in FitPreset::ALL {
+            assert_eq!(parse(&format!("dg curvature m.obj --fit {}", p.name())), p);
+        }
+        let err = fit_preset("Jet4").unwrap_err();
+        for p in FitPreset::ALL {
+            assert!(err.contains(p.name()), "{err}");
         }
     }
 
@@ -373,6 +437,10 @@ mod tests {
             "dg --threads 5000 info m.obj",
             "dg render m.obj --values f --isolines 1001 -o a.png",
             "dg curvature m.obj --method cubic",
+            "dg curvature m.obj --fit jet5",
+            "dg curvature m.obj --fit",
+            "dg sample m.obj --regular 2 --fit jet4 -o s.csv",
+            "dg geodesic m.obj --source 1 --fit jet4",
         ] {
             let args: Vec<&str> = line.split_whitespace().collect();
             assert!(

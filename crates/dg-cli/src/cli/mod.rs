@@ -30,7 +30,14 @@ pub struct Globals {
 pub fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
-        // clap prints usage errors to stderr and exits 2; help and version go to stdout, exit 0.
+        // A bad option value (an unknown --fit name, a malformed --view …) is one line naming
+        // the option and what it accepts, exit 2.
+        Err(e) if e.kind() == clap::error::ErrorKind::ValueValidation => {
+            eprintln!("dg: {}", value_error_line(&e));
+            return ExitCode::from(2);
+        }
+        // Other usage errors: clap prints them with the usage to stderr and exits 2; help and
+        // version go to stdout, exit 0.
         Err(e) => e.exit(),
     };
     let globals = Globals {
@@ -54,6 +61,17 @@ pub fn main() -> ExitCode {
             exit_code(&error)
         }
     }
+}
+
+/// The first line of clap's message for a rejected option value (`error: invalid value 'x'
+/// for '--fit <NAME>': …`), without the hint lines that follow it.
+fn value_error_line(e: &clap::Error) -> String {
+    let text = e.render().to_string();
+    text.lines()
+        .find(|l| !l.trim().is_empty())
+        .unwrap_or("error: invalid value")
+        .trim()
+        .to_string()
 }
 
 /// Installs a panic hook that prints one line and exits with code 1, instead of the default

@@ -11,7 +11,7 @@ use dg_mesh::{FaceId, SurfacePoint, TriMesh, VertexId};
 use mesh_blend::{
     BlendError, FaceCorners, Method as BlendMethod, PointEvaluation, SurfaceEvaluator,
 };
-use mesh_fit::{FitError, MeshFit, fit_mesh};
+use mesh_fit::{FitError, FitPreset, MeshFit, fit_mesh_with};
 
 use super::Globals;
 use super::args::Method;
@@ -50,20 +50,22 @@ impl From<Method> for BlendMethod {
 pub struct Fitted<'m> {
     /// The mesh.
     pub mesh: &'m TriMesh<f64>,
-    /// Vertex quadrics (default options of mesh-fit).
+    /// The vertex patches.
     pub fit: MeshFit<f64>,
     /// Polar coordinates of every face's corners, from the fit's domains.
     pub corners: FaceCorners<f64>,
 }
 
 impl<'m> Fitted<'m> {
-    /// Fits every vertex of `mesh` and builds the corner table.
+    /// Fits every vertex of `mesh` with `preset` and builds the corner table.
     ///
     /// # Errors
-    /// If the corner table cannot be built from the fit's polar coordinates.
-    pub fn new(mesh: &'m TriMesh<f64>, globals: Globals) -> Result<Self> {
-        let fit = Progress::spin(globals, "fitting vertex patches", || fit_mesh(mesh))
-            .context("cannot fit the vertex patches")?;
+    /// If the corner table cannot be built from the fit's domains.
+    pub fn new(mesh: &'m TriMesh<f64>, preset: FitPreset, globals: Globals) -> Result<Self> {
+        let fit = Progress::spin(globals, "fitting vertex patches", || {
+            fit_mesh_with(mesh, &preset.options())
+        })
+        .with_context(|| format!("cannot fit the vertex patches ({preset})"))?;
         let corners = FaceCorners::from_patches(mesh, fit.patches(), fit.polar())
             .context("cannot build the corner coordinates of the blending step")?;
         let summary = fit.summary();
@@ -232,8 +234,8 @@ fn arr(v: &dg_core::Vector3<f64>) -> [f64; 3] {
     [v.x, v.y, v.z]
 }
 
-/// Curvature at every vertex from its own quadric (both methods agree there): position of
-/// the vertex, the quadric's normal, curvatures and metric in the vertex's polar domain.
+/// Curvature at every vertex from its own patch (both methods agree there): position of the
+/// vertex, the patch's normal, curvatures and metric in the fit's domain.
 pub fn vertex_curvature(fitted: &Fitted) -> Table {
     let n = fitted.mesh.n_vertices();
     let mut table = Table::new(CURVATURE_COLUMNS.len(), n);
@@ -293,7 +295,7 @@ fn field_row(position: [f64; 3], f: &FieldOperators<f64>) -> Vec<f64> {
     ]
 }
 
-/// Field operators at every vertex from the vertex field quadric.
+/// Field operators at every vertex from the vertex's field fit.
 pub fn vertex_field(fitted: &Fitted, values: &[f64]) -> Table {
     let n = fitted.mesh.n_vertices();
     let mut table = Table::new(FIELD_COLUMNS.len(), n);
@@ -321,10 +323,14 @@ pub fn vertex_field(fitted: &Fitted, values: &[f64]) -> Table {
 pub fn point_field(evaluations: &[Result<PointEvaluation<f64>, BlendError>]) -> Table {
     let mut table = Table::new(FIELD_COLUMNS.len(), evaluations.len());
     for (i, e) in evaluations.iter().enumerate() {
-        let row = e
-            .as_ref()
-            .map(|e| field_row(arr(&e.geometry.position), &e.fields[0]))
-            .map_err(ToString::to_string);
+        let row = e.as_ref().map_err(ToString::to_string).and_then(|e| {
+            let row = field_row(arr(&e.geometry.position), &e.fields[0]);
+            if row.iter().all(|x| x.is_finite()) {
+                Ok(row)
+            } else {
+                Err("a vertex value of the field is not finite".to_string())
+            }
+        });
         table.push(row, || format!("sample {}", i + 1));
     }
     table

@@ -1,7 +1,7 @@
-//! `dg curvature MESH [--at SAMPLES] [--method smooth|linear] [-o OUT]`.
+//! `dg curvature MESH [--at SAMPLES] [--method smooth|linear] [--fit NAME] [-o OUT]`.
 //!
-//! Without `--at`: one row per vertex from the vertex quadric (both methods agree at the
-//! vertices; the metric is the quadric's in its polar domain). With `--at`: one row per sample,
+//! Without `--at`: one row per vertex from the vertex patch of `--fit` (both methods agree at
+//! the vertices; the metric is the patch's in the fit's domain). With `--at`: one row per sample,
 //! from the blended patch (smooth) or the interpolated vertex estimates (linear), metric in the
 //! triangle frame.
 
@@ -19,7 +19,7 @@ pub fn run(args: &CurvatureArgs, globals: Globals) -> Result<()> {
     let mesh = &loaded.mesh;
     let file = args.mesh.display().to_string();
     let points = pipeline::sample_points(mesh, args.at.as_deref())?;
-    let fitted = Fitted::new(mesh, globals).with_context(|| file.clone())?;
+    let fitted = Fitted::new(mesh, args.fit.preset, globals).with_context(|| file.clone())?;
     let table = match &points {
         None => pipeline::vertex_curvature(&fitted),
         Some(points) => {

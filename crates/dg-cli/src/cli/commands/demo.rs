@@ -337,8 +337,8 @@ pub fn run(args: &DemoArgs, globals: Globals) -> Result<()> {
         show_progress: false,
         quiet: true,
     };
-    let cf = Fitted::new(&coarse, quiet)?;
-    let ff = Fitted::new(&fine, quiet)?;
+    let cf = Fitted::new(&coarse, args.fit.preset, quiet)?;
+    let ff = Fitted::new(&fine, args.fit.preset, quiet)?;
     let k = sizes.subdivisions;
     let draw = |fitted: &Fitted, method, scalar, field: Option<&[f64]>, k, glyphs| {
         picture::draw(

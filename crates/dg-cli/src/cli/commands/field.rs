@@ -1,5 +1,5 @@
 //! `dg field MESH (--values FILE | --geodesic V[,V...]) [--at SAMPLES] [--method smooth|linear]
-//! [-o OUT]`: value, gradient, Hessian eigenvalues and Laplacian of a scalar field.
+//! [--fit NAME] [-o OUT]`: value, gradient, Hessian eigenvalues and Laplacian of a scalar field.
 
 use anyhow::{Context, Result, bail};
 use dg_mesh::TriMesh;
@@ -10,8 +10,9 @@ use crate::cli::args::{FieldArgs, VertexList};
 use crate::cli::mesh_io::{self, TableTarget};
 use crate::cli::pipeline::{self, FIELD_COLUMNS, Fitted};
 
-/// The vertex values of a field: read from a file or computed as the exact geodesic distance
-/// from source vertices (every vertex must be reachable).
+/// The vertex values of a field: read from a file (non-finite values, such as the `inf` of
+/// `dg geodesic` for unreachable vertices, are kept and noted) or computed as the exact
+/// geodesic distance from source vertices (every vertex must be reachable).
 pub fn field_values(
     mesh: &TriMesh<f64>,
     file: &str,
@@ -20,7 +21,18 @@ pub fn field_values(
     globals: Globals,
 ) -> Result<Vec<f64>> {
     match (values, geodesic) {
-        (Some(path), _) => mesh_io::read_values(path, mesh.n_vertices()),
+        (Some(path), _) => {
+            let values = mesh_io::read_values(path, mesh.n_vertices())?;
+            let bad = dg_cli::input::count_non_finite(&values);
+            if bad > 0 && !globals.quiet {
+                eprintln!(
+                    "dg: note: {}: {bad} values are not finite (inf or nan); the operators near \
+                     those vertices are NaN",
+                    path.display()
+                );
+            }
+            Ok(values)
+        }
         (None, Some(list)) => {
             let sources = geodesic::sources(mesh, std::slice::from_ref(list), &[])
                 .with_context(|| file.to_string())?;
@@ -52,7 +64,7 @@ pub fn run(args: &FieldArgs, globals: Globals) -> Result<()> {
         args.geodesic.as_ref(),
         globals,
     )?;
-    let fitted = Fitted::new(mesh, globals).with_context(|| file.clone())?;
+    let fitted = Fitted::new(mesh, args.fit.preset, globals).with_context(|| file.clone())?;
     let table = match &points {
         None => pipeline::vertex_field(&fitted, &values),
         Some(points) => {

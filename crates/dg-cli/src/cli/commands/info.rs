@@ -1,4 +1,5 @@
-//! `dg info MESH`: a human-readable summary of the mesh, as `key: value` lines.
+//! `dg info MESH [--fit NAME]`: a human-readable summary of the mesh and of its vertex fit, as
+//! `key: value` lines.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -10,6 +11,7 @@ use dg_mesh::{FaceId, VertexId};
 use crate::cli::Globals;
 use crate::cli::args::InfoArgs;
 use crate::cli::mesh_io;
+use crate::cli::progress::Progress;
 
 /// At most this many element ids are listed per warning.
 const MAX_LISTED: usize = 10;
@@ -21,6 +23,45 @@ fn list<T: std::fmt::Display>(items: impl ExactSizeIterator<Item = T>) -> String
         s.push(format!("… ({} more)", n - MAX_LISTED));
     }
     s.join(", ")
+}
+
+/// The fit of `--fit NAME` on the mesh: its preset, failures, fallbacks by reason, capped
+/// stencils and boundary vertices (from the per-vertex fit reports).
+fn fit_lines(
+    w: &mut String,
+    mesh: &dg_mesh::TriMesh<f64>,
+    args: &InfoArgs,
+    globals: Globals,
+) -> Result<()> {
+    let preset = args.fit.preset;
+    let options = preset.options();
+    let fit = Progress::spin(globals, "fitting vertex patches", || {
+        mesh_fit::fit_mesh_with(mesh, &options)
+    })
+    .with_context(|| format!("{}: cannot fit ({preset})", args.mesh.display()))?;
+    let summary = fit.summary();
+    writeln!(w, "fit: {preset}")?;
+    writeln!(w, "fit failed vertices: {}", summary.n_failed)?;
+    if let Some(first) = fit.failed_vertices().first()
+        && let Err(e) = fit.report(*first)
+    {
+        writeln!(w, "  first: {e}")?;
+    }
+    writeln!(w, "fit fallbacks: {}", summary.n_fallback)?;
+    writeln!(
+        w,
+        "  small stencil (fewer than {} points): {}",
+        options.min_points, summary.n_fallback_small_stencil
+    )?;
+    writeln!(
+        w,
+        "  curved stencil (kappa rho above {}): {}",
+        options.max_kappa_rho, summary.n_fallback_curved
+    )?;
+    writeln!(w, "  grown to the 2-ring: {}", summary.n_fallback_grown)?;
+    writeln!(w, "fit capped stencils: {}", summary.n_capped)?;
+    writeln!(w, "boundary vertices: {}", summary.n_boundary)?;
+    Ok(())
 }
 
 /// Runs `dg info`.
@@ -67,6 +108,7 @@ pub fn run(args: &InfoArgs, globals: Globals) -> Result<()> {
     writeln!(w, "area: {}", mesh.area())?;
     writeln!(w, "mean edge length: {}", mesh.mean_edge_length())?;
     writeln!(w, "smallest angle (degrees): {}", report.min_angle_degrees)?;
+    fit_lines(w, mesh, args, globals)?;
     let mut histogram: BTreeMap<usize, usize> = BTreeMap::new();
     for v in 0..mesh.n_vertices() {
         *histogram

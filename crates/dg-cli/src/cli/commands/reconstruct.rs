@@ -27,7 +27,7 @@ pub fn run(args: &ReconstructArgs, globals: Globals) -> Result<()> {
         )));
     }
     let file = args.mesh.display().to_string();
-    let fitted = Fitted::new(mesh, globals).with_context(|| file.clone())?;
+    let fitted = Fitted::new(mesh, args.fit.preset, globals).with_context(|| file.clone())?;
     let eval = fitted.evaluator(Method::Smooth)?;
     let rec = Progress::spin(globals, "reconstructing", || {
         reconstruct_mesh(&eval, k as usize)

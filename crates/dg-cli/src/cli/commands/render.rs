@@ -109,7 +109,7 @@ pub fn run(args: &RenderArgs, globals: Globals) -> Result<()> {
             .unwrap_or_default(),
         (None, None) => String::new(),
     };
-    let fitted = Fitted::new(mesh, globals).with_context(|| file.clone())?;
+    let fitted = Fitted::new(mesh, args.fit.preset, globals).with_context(|| file.clone())?;
     let spec = DrawSpec {
         method: args.method,
         scalar: Some(scalar),
