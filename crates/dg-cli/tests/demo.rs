@@ -35,6 +35,57 @@ fn demo_writes_pictures_meshes_and_a_report() {
         line.split_whitespace().last().unwrap().parse().unwrap()
     };
     assert!(ratio("K ") > 1.0 && ratio("H ") > 1.0, "{stdout}");
+    accuracy_section_compares_every_fit(&report, &stdout);
+}
+
+/// The accuracy section: one table per built-in shape with a row per fit; every relative
+/// error finite and small on these smooth shapes; and the blend of jet4 beats linear
+/// interpolation of its own vertex gradients (a degree-4 jet's gradient is exact to third
+/// order, an interpolant of exact vertex gradients only to second).
+fn accuracy_section_compares_every_fit(report: &str, stdout: &str) {
+    assert!(report.contains("## Accuracy of every fit"), "{report}");
+    let shapes = [
+        "sphere_jit_",
+        "ellipsoid_jit_",
+        "sphere_irregular_",
+        "torus_jit_",
+    ];
+    for shape in shapes {
+        assert!(report.contains(&format!("### {shape}")), "table of {shape}");
+    }
+    let percent = |cell: &str| -> f64 {
+        cell.trim()
+            .trim_matches('*')
+            .trim_end_matches('%')
+            .parse::<f64>()
+            .unwrap_or_else(|_| panic!("{cell:?} is a percentage"))
+            / 100.0
+    };
+    for fit in ["jet4", "jet3", "quadric", "paper"] {
+        let rows: Vec<&str> = report
+            .lines()
+            .filter(|l| l.starts_with(&format!("| {fit} |")))
+            .collect();
+        assert_eq!(rows.len(), shapes.len(), "{fit}: one row per shape");
+        for row in rows {
+            let cells: Vec<&str> = row.split('|').collect();
+            // | fit | 8 errors | fallbacks | failed |
+            for cell in &cells[2..10] {
+                let e = percent(cell);
+                assert!(e.is_finite() && e < 0.25, "{fit}: {row}");
+            }
+            assert_eq!(cells[11].trim(), "0", "no failed points: {row}");
+        }
+    }
+    // Standard output: per shape the ∇f line, jet4 blended before jet4 interpolated.
+    let gradient_lines: Vec<&str> = stdout.lines().filter(|l| l.contains(" ∇f ")).collect();
+    assert_eq!(gradient_lines.len(), shapes.len(), "{stdout}");
+    for line in gradient_lines {
+        let cells: Vec<&str> = line.split_whitespace().collect();
+        let at = cells.iter().position(|c| *c == "∇f").unwrap();
+        let (smooth, linear) = (percent(cells[at + 1]), percent(cells[at + 2]));
+        assert!(smooth < linear, "{line}");
+    }
 }
 
 #[test]

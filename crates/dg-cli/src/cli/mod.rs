@@ -1,5 +1,6 @@
 //! The command-line interface: argument definitions, error reporting, progress, commands.
 
+mod accuracy;
 mod args;
 mod commands;
 mod failure;

@@ -24,8 +24,10 @@ use dg_mesh::io::{WriteOptions, write_mesh};
 use dg_mesh::{TriMesh, VertexId};
 use dg_render::{ColourMapChoice, Projection, RenderOptions, UpAxis, View};
 use mesh_blend::{PointEvaluation, PoissonOptions, PoissonTarget, poisson_disk_samples};
+use mesh_fit::FitPreset;
 
 use crate::cli::Globals;
+use crate::cli::accuracy;
 use crate::cli::args::{DemoArgs, GlyphKind, Method};
 use crate::cli::picture::{self, DrawSpec, Drawing, Scalar};
 use crate::cli::pipeline::Fitted;
@@ -74,12 +76,14 @@ const SOURCE_DIRECTIONS: [[f64; 3]; 3] = [[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0
 const RADIUS: f64 = 0.5;
 /// The frequency of the field `sin(ω d)`.
 const OMEGA: f64 = 10.0;
-/// Points closer than this many coarse mean edge lengths (geodesically) to a source are left
+/// Points closer than `rings` coarse mean edge lengths (geodesically) to a source are left
 /// out of the field statistics, and points whose two nearest sources differ in distance by
-/// less than this many edge lengths (near the cut locus, where the distance is not
-/// differentiable) out of the derivative statistics: the 2-ring stencils of the fit reach
-/// about two edges, so closer to a kink no smooth fit can represent the field.
-const EXCLUSION_EDGES: f64 = 2.0;
+/// less than that (near the cut locus, where the distance is not differentiable) out of the
+/// derivative statistics: a fit on the k-ring reaches about k edges, so closer to a kink no
+/// smooth fit can represent the field.
+fn exclusion_edges(preset: FitPreset) -> f64 {
+    preset.options().stencil.rings() as f64
+}
 
 fn nearest_vertex(mesh: &TriMesh<f64>, p: Vector3<f64>) -> VertexId {
     let mut best = (f64::INFINITY, 0);
@@ -440,7 +444,8 @@ pub fn run(args: &DemoArgs, globals: Globals) -> Result<()> {
     .points;
     let on_mesh: Vec<Vector3<f64>> = samples.iter().map(|p| p.position(&coarse)).collect();
     let (dq, fq) = (cf.field(&d_coarse)?, cf.field(&f_coarse)?);
-    let exclusion = EXCLUSION_EDGES * coarse.mean_edge_length();
+    let preset = args.fit.preset;
+    let exclusion = exclusion_edges(preset) * coarse.mean_edge_length();
     let mut rows = Vec::new();
     for method in [Method::Smooth, Method::Linear] {
         let ev = cf.evaluator(method)?.evaluate_batch(
@@ -450,10 +455,33 @@ pub fn run(args: &DemoArgs, globals: Globals) -> Result<()> {
         )?;
         rows.push(errors(&ev, &on_mesh, &source_points, exclusion));
     }
+    // Every fit on every built-in shape, blended and interpolated.
+    let cases = accuracy::cases(args.quick)?;
+    let n_points = if args.quick { 300 } else { 4000 };
+    let accuracy_rows = Progress::spin(globals, "comparing the fits", || {
+        cases
+            .iter()
+            .map(|c| accuracy::compare(c, n_points))
+            .collect::<Result<Vec<_>>>()
+    })?;
     let elapsed = start.elapsed().as_secs_f64();
-    let report = report_text(&coarse, &fine, &rows, samples.len(), k, exclusion, elapsed);
+    let mut report = report_text(
+        &Setting {
+            coarse: &coarse,
+            fine: &fine,
+            preset,
+            n_samples: samples.len(),
+            k,
+            exclusion,
+        },
+        &rows,
+    );
+    report.push_str(&accuracy::report_section(&cases, &accuracy_rows, n_points));
+    let _ = writeln!(report, "Run time: {elapsed:.1} s.");
     let path = dir.join("report.md");
     std::fs::write(&path, &report).with_context(|| format!("{}: cannot write", path.display()))?;
+    print!("{}", accuracy::summary(&cases, &accuracy_rows));
+    println!("\ngeodesic distance on the sphere, fit {preset}:");
     print!("{}", summary_table(&rows));
     println!(
         "pictures, meshes and report.md in {} ({elapsed:.1} s)",
@@ -495,15 +523,26 @@ fn summary_table(rows: &[(Errors, usize)]) -> String {
     s
 }
 
-fn report_text(
-    coarse: &TriMesh<f64>,
-    fine: &TriMesh<f64>,
-    rows: &[(Errors, usize)],
+/// What the sphere section of the report describes.
+struct Setting<'a> {
+    coarse: &'a TriMesh<f64>,
+    fine: &'a TriMesh<f64>,
+    preset: FitPreset,
     n_samples: usize,
     k: usize,
     exclusion: f64,
-    elapsed: f64,
-) -> String {
+}
+
+fn report_text(setting: &Setting, rows: &[(Errors, usize)]) -> String {
+    let Setting {
+        coarse,
+        fine,
+        preset,
+        n_samples,
+        k,
+        exclusion,
+    } = *setting;
+    let rings = exclusion_edges(preset);
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -513,7 +552,9 @@ fn report_text(
         s,
         "Coarse mesh: jittered icosphere, {} vertices, {} faces (mean edge {:.3}). Fine reference: \
          icosphere, {} vertices, {} faces. Ours is drawn on the RS reconstruction ({k}×{k} per \
-         face); the baseline interpolates the vertex estimates linearly.\n",
+         face); the baseline interpolates the vertex estimates linearly. Fit: `{preset}` \
+         (`dg demo --fit NAME` chooses another; the accuracy section below compares them \
+         all).\n",
         coarse.n_vertices(),
         coarse.n_faces(),
         coarse.mean_edge_length(),
@@ -532,8 +573,8 @@ fn report_text(
          on the sphere (R = {RADIUS}) at the radial projection of each sample: K = 1/R², \
          H = 1/R, d = great-circle distance, ∇d = unit tangent away from the nearest source, \
          Hessian eigenvalues {{0, c}} with c = cot(d/R)/R, Δ sin(10d) = −100 sin(10d) + \
-         10 cos(10d) c. Points within {exclusion:.3} (two mean edge lengths, the reach of the \
-         2-ring fit) of a source are left out of the field rows; points where the two nearest \
+         10 cos(10d) c. Points within {exclusion:.3} ({rings} mean edge lengths, the reach of \
+         the fit's stencil) of a source are left out of the field rows; points where the two nearest \
          sources differ by less than {exclusion:.3} (near the cut locus, where d is not \
          differentiable) are left out of the derivative rows. Evaluations that failed: ours {}, \
          linear {}.\n",
@@ -566,6 +607,5 @@ fn report_text(
         (isolines and gradient arrows), `hess_min.png`, `hess_max.png`, `laplacian.png`; for each, \
         `NAME.ply` (ours, on the reconstruction) and `NAME_linear.ply` (baseline).\n"
     );
-    let _ = writeln!(s, "Run time: {elapsed:.1} s.");
     s
 }
