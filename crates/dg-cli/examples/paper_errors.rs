@@ -2,13 +2,15 @@
 //! against a fine reference mesh of the same shape, at Poisson disk samples of the coarse mesh.
 //!
 //! ```text
-//! cargo run --release -p dg-cli --example paper_errors -- COARSE FINE COARSE_SOURCES FINE_SOURCES [N]
+//! cargo run --release -p dg-cli --example paper_errors -- COARSE FINE COARSE_SOURCES FINE_SOURCES [N [FIT]]
 //! ```
 //! `*_SOURCES` are comma-separated vertex lists (the first one is also the single source of
-//! `sin(10 d)`). The reference value at a coarse sample `p` is taken at the nearest point `q`
-//! of the fine mesh (exhaustive closest-point search over the fine triangles): the exact
-//! distance of the fine mesh interpolated linearly in `q`'s face, and its gradient and
-//! Laplacian from the blended operators of the fine mesh at `q`.
+//! `sin(10 d)`); `FIT` is the fit preset of the coarse mesh (`jet4`, the default, `jet3`,
+//! `quadric` or `paper`). The reference value at a coarse sample `p` is taken at the nearest
+//! point `q` of the fine mesh (exhaustive closest-point search over the fine triangles): the
+//! exact distance of the fine mesh interpolated linearly in `q`'s face, and its gradient and
+//! Laplacian from the blended operators of the fine mesh at `q` (always fitted with `jet4`,
+//! so that every coarse fit is compared with the same reference).
 //!
 //! Evaluation tooling for the paper page only; it is not part of the `dg` command.
 
@@ -110,8 +112,8 @@ struct Setup {
 }
 
 impl Setup {
-    fn new(mesh: TriMesh<f64>) -> Result<Self, Error> {
-        let fit = mesh_fit::fit_mesh(&mesh)?;
+    fn new(mesh: TriMesh<f64>, preset: mesh_fit::FitPreset) -> Result<Self, Error> {
+        let fit = mesh_fit::fit_mesh_with(&mesh, &preset.options())?;
         let corners = FaceCorners::from_patches(&mesh, fit.patches(), fit.polar())?;
         Ok(Self { mesh, corners, fit })
     }
@@ -163,13 +165,16 @@ impl Stat {
 fn main() -> Result<(), Error> {
     let args: Vec<String> = std::env::args().collect();
     if args.len() < 5 {
-        return Err("usage: paper_errors COARSE FINE COARSE_SOURCES FINE_SOURCES [N]".into());
+        return Err("usage: paper_errors COARSE FINE COARSE_SOURCES FINE_SOURCES [N [FIT]]".into());
     }
-    let coarse = Setup::new(read_mesh::<f64>(&args[1])?.mesh)?;
-    let fine = Setup::new(read_mesh::<f64>(&args[2])?.mesh)?;
+    let preset: mesh_fit::FitPreset = args.get(6).map_or(Ok(Default::default()), |s| s.parse())?;
+    let coarse = Setup::new(read_mesh::<f64>(&args[1])?.mesh, preset)?;
+    let fine = Setup::new(read_mesh::<f64>(&args[2])?.mesh, mesh_fit::FitPreset::Jet4)?;
     let (cs, fs) = (vertices(&args[3])?, vertices(&args[4])?);
     let n: usize = args.get(5).map_or(Ok(1000), |s| s.parse())?;
     let h = coarse.mesh.mean_edge_length();
+    // Points closer to a kink of the distance than the coarse stencil's reach are "near".
+    let reach = preset.options().stencil.rings() as f64 * h;
 
     let d_c = distances(&coarse.mesh, &cs)?;
     let d_f = distances(&fine.mesh, &fs)?;
@@ -210,7 +215,7 @@ fn main() -> Result<(), Error> {
         projection.add((p.position(&coarse.mesh) - q.position(&fine.mesh)).norm());
     }
     println!(
-        "coarse: {} faces, mean edge h = {h:.4}; fine: {} faces; {} samples; coarse→fine projection distance mean {:.2e}, max {:.2e}",
+        "fit {preset}; coarse: {} faces, mean edge h = {h:.4}; fine: {} faces; {} samples; coarse→fine projection distance mean {:.2e}, max {:.2e}",
         coarse.mesh.n_faces(),
         fine.mesh.n_faces(),
         samples.len(),
@@ -248,7 +253,7 @@ fn main() -> Result<(), Error> {
                 continue;
             };
             let (d_ref, gap) = gaps[i];
-            let away = d_ref > 2.0 * h && gap > 2.0 * h;
+            let away = d_ref > reach && gap > reach;
             let single_ref = lerp(&fine.mesh, &refs[i], &single_f);
             let stat = |row: &mut (&str, bool, Stat, Stat), e: f64| {
                 if k == 0 { row.2.add(e) } else { row.3.add(e) }
@@ -268,7 +273,7 @@ fn main() -> Result<(), Error> {
                 );
                 stat(&mut rows[3], e.fields[0].laplacian - r.fields[0].laplacian);
             }
-            if single_ref > 2.0 * h {
+            if single_ref > reach {
                 stat(&mut rows[4], e.fields[1].laplacian - r.fields[1].laplacian);
             }
         }
