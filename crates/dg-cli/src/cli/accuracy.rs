@@ -216,15 +216,25 @@ fn method_name(m: Method) -> &'static str {
     }
 }
 
+/// A ratio with two significant digits below 10 (`1.03×`, `3.2×`), whole above (`117×`).
+fn times(r: f64) -> String {
+    if r >= 10.0 {
+        format!("{r:.0}×")
+    } else if r >= 2.0 {
+        format!("{r:.1}×")
+    } else {
+        format!("{r:.2}×")
+    }
+}
+
+/// A relative error as a percentage with two significant digits (`12%`, `3.4%`, `0.0056%`).
 fn percent(x: f64) -> String {
     let p = 100.0 * x;
-    if p >= 10.0 {
-        format!("{p:.0}%")
-    } else if p >= 1.0 {
-        format!("{p:.1}%")
-    } else {
-        format!("{p:.2}%")
+    if !p.is_finite() || p == 0.0 {
+        return format!("{p}%");
     }
+    let decimals = (1 - p.abs().log10().floor() as i32).max(0) as usize;
+    format!("{p:.decimals$}%")
 }
 
 /// The table of one case in Markdown: one line per preset, smooth and linear side by side.
@@ -270,9 +280,9 @@ pub fn findings(rows: &[Row]) -> Vec<String> {
     for (q, name) in QUANTITIES.iter().enumerate() {
         let ratio = linear.errors[q] / smooth.errors[q];
         if ratio >= 1.0 {
-            wins.push(format!("{name} {ratio:.2}×"));
+            wins.push(format!("{name} {}", times(ratio)));
         } else {
-            losses.push(format!("{name} ({:.2}× worse)", 1.0 / ratio));
+            losses.push(format!("{name} ({} worse)", times(1.0 / ratio)));
         }
     }
     if !wins.is_empty() {
@@ -286,6 +296,23 @@ pub fn findings(rows: &[Row]) -> Vec<String> {
             "jet4 blended loses to linear interpolation on {}.",
             losses.join(", ")
         ));
+    }
+    for preset in FitPreset::ALL.into_iter().skip(1) {
+        let (Some(a), Some(b)) = (get(preset, Method::Smooth), get(preset, Method::Linear)) else {
+            continue;
+        };
+        let losses: Vec<String> = QUANTITIES
+            .iter()
+            .enumerate()
+            .filter(|&(q, _)| a.errors[q] > b.errors[q])
+            .map(|(q, name)| format!("{name} ({} worse)", times(a.errors[q] / b.errors[q])))
+            .collect();
+        if !losses.is_empty() {
+            out.push(format!(
+                "{preset} blended loses to the interpolation of its own vertex estimates on {}.",
+                losses.join(", ")
+            ));
+        }
     }
     for (q, name) in QUANTITIES.iter().enumerate() {
         let best = rows
@@ -310,7 +337,7 @@ pub fn findings(rows: &[Row]) -> Vec<String> {
 /// The whole accuracy section of the report, for `cases` and their rows.
 pub fn report_section(cases: &[Case], rows: &[Vec<Row>], n_points: usize) -> String {
     let mut s = String::new();
-    let f = "F = x² − y z + x/2";
+    let f = "x² − y z + x/2";
     let _ = writeln!(
         s,
         "## Accuracy of every fit, blended and interpolated\n\n\
@@ -375,4 +402,19 @@ pub fn summary(cases: &[Case], rows: &[Vec<Row>]) -> String {
         }
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn percentages_keep_two_significant_digits() {
+        assert_eq!(percent(0.123), "12%");
+        assert_eq!(percent(0.0345), "3.5%");
+        assert_eq!(percent(0.0045), "0.45%");
+        assert_eq!(percent(0.000_031_4), "0.0031%");
+        assert_eq!(percent(0.0), "0%");
+        assert_eq!(percent(f64::NAN), "NaN%");
+    }
 }

@@ -29,8 +29,9 @@ pub struct Cli {
 /// The commands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Counts, bounding box, components, boundary loops, genus, valence histogram and the
-    /// mesh's warnings.
+    /// Counts, bounding box, components, boundary loops, genus, valence histogram, the
+    /// mesh's warnings, and the vertex fit's failures, fallbacks by reason and boundary
+    /// vertices.
     Info(InfoArgs),
     /// Curvature (K, H, principal curvatures and directions, normal, metric) at every vertex
     /// or at sample points.
@@ -54,7 +55,8 @@ pub enum Command {
     Reconstruct(ReconstructArgs),
     /// Draws a picture (PNG) of a quantity or of vertex values on the mesh.
     Render(RenderArgs),
-    /// Runs the paper's pipeline on a built-in shape and writes pictures, meshes and a report.
+    /// Runs the paper's pipeline on a built-in shape and writes pictures, meshes and a report,
+    /// with the accuracy of every fit, blended and interpolated, on built-in shapes.
     Demo(DemoArgs),
 }
 
