@@ -89,6 +89,23 @@ fn accuracy_section_compares_every_fit(report: &str, stdout: &str) {
 }
 
 #[test]
+fn demo_fit_chooses_the_fit_of_the_pictures_and_the_sphere_section() {
+    // --fit paper: the report names it, and the points left out near kinks are those within
+    // the 1-ring's reach (one mean edge) instead of jet4's three.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("demo");
+    let stdout = ok(&dg(&["demo", "--quick", "--fit", "paper", "-o", s(&out)]));
+    assert!(stdout.contains("fit paper"), "{stdout}");
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("Fit: `paper`"), "{report}");
+    assert!(report.contains("(1 mean edge lengths"), "{report}");
+    // The accuracy section compares every fit whatever --fit says.
+    for fit in ["jet4", "jet3", "quadric", "paper"] {
+        assert!(report.contains(&format!("| {fit} |")), "{fit}");
+    }
+}
+
+#[test]
 fn demo_into_a_path_that_is_a_file_is_an_input_error() {
     let dir = tempfile::tempdir().unwrap();
     let file = write_text(dir.path(), "taken", "x");
