@@ -201,6 +201,42 @@ fn geodesic_csv_output_reads_back_as_values() {
         &ok(&dg(&["geodesic", s(&mesh), "--source", "0,5"])),
     );
     assert_eq!(ok(&dg(&["field", s(&mesh), "--values", s(&piped)])), direct);
+    // dg render reads the same file.
+    let png = dir.path().join("d.png");
+    ok(&dg(&[
+        "render",
+        s(&mesh),
+        "--values",
+        s(&csv),
+        "--size",
+        "64x48",
+        "-o",
+        s(&png),
+    ]));
+    assert_eq!(decode_png(&png).0, 64);
+    // A samples file written by dg sample, saved with a byte-order mark, gives the same rows.
+    let samples = dir.path().join("s.csv");
+    ok(&dg(&[
+        "sample",
+        s(&mesh),
+        "--regular",
+        "2",
+        "-o",
+        s(&samples),
+    ]));
+    let text = std::fs::read_to_string(&samples).unwrap();
+    let bom_samples = write_text(dir.path(), "s_bom.csv", &format!("\u{feff}{text}"));
+    let at = |file: &std::path::Path| {
+        ok(&dg(&[
+            "field",
+            s(&mesh),
+            "--values",
+            s(&csv),
+            "--at",
+            s(file),
+        ]))
+    };
+    assert_eq!(at(&bom_samples), at(&samples));
 }
 
 #[test]
