@@ -8,41 +8,10 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum GeodesicError {
-    /// A face refers to a vertex index `>= n_vertices`. Fix the face list.
-    #[error("face {face} refers to vertex {vertex}, but the mesh has {n_vertices} vertices")]
-    FaceIndexOutOfRange {
-        /// The face.
-        face: usize,
-        /// The out-of-range vertex index.
-        vertex: u32,
-        /// Number of vertices of the mesh.
-        n_vertices: usize,
-    },
-    /// A face uses the same vertex twice. Remove the face.
-    #[error("face {face} repeats vertex {vertex}")]
-    RepeatedVertexInFace {
-        /// The face.
-        face: usize,
-        /// The repeated vertex.
-        vertex: u32,
-    },
-    /// A vertex coordinate is NaN or infinite.
-    #[error("vertex {vertex} has a non-finite coordinate")]
-    NonFiniteCoordinate {
-        /// The vertex.
-        vertex: usize,
-    },
-    /// An edge is shared by more than two faces, or two faces traverse it in the same
-    /// direction (inconsistent orientation). Window propagation needs an oriented manifold.
-    #[error("edge ({a}, {b}) is non-manifold or inconsistently oriented (face {face})")]
-    NonManifoldEdge {
-        /// First vertex of the directed edge.
-        a: u32,
-        /// Second vertex of the directed edge.
-        b: u32,
-        /// A face that uses the edge a second time in the same direction or a third time.
-        face: usize,
-    },
+    /// The raw arrays do not form a valid mesh (indices out of range, repeated vertices,
+    /// non-finite coordinates, non-manifold or inconsistently oriented edges).
+    #[error("invalid mesh")]
+    InvalidMesh(#[from] dg_mesh::MeshError),
     /// A vertex source index is `>= n_vertices`.
     #[error("source vertex {vertex} is out of range (the mesh has {n_vertices} vertices)")]
     SourceVertexOutOfRange {
@@ -79,7 +48,7 @@ pub enum GeodesicError {
     /// [`GeodesicField::distance_at`](crate::GeodesicField::distance_at) was called on a
     /// field solved without `keep_windows`.
     #[error(
-        "the field was solved without keep_windows; re-solve with GeodesicOptions::keep_windows = true"
+        "the field was solved without keep_windows; re-solve with GeodesicOptions::with_keep_windows(true)"
     )]
     WindowsNotKept,
 }

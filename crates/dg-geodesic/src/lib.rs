@@ -4,7 +4,7 @@
 //! path on the piecewise-flat surface. This crate computes it *exactly* — equal to the true
 //! polyhedral distance up to round-off, not an approximation such as Dijkstra on edges, fast
 //! marching or the heat method — from vertex sources and from points of faces, to every
-//! vertex ([`GeodesicSolver::distances`]) and, with [`GeodesicOptions::keep_windows`], to any
+//! vertex ([`GeodesicSolver::distances`]) and, with [`GeodesicOptions::with_keep_windows`], to any
 //! point inside a face ([`GeodesicField::distance_at`]).
 //!
 //! # Conventions
@@ -12,8 +12,10 @@
 //!   vertices no source reaches (other components) get `+∞`; with
 //!   [`GeodesicOptions::max_distance`] vertices beyond the cap get `+∞` and all others their
 //!   exact distance.
-//! - Only edge lengths and connectivity are used (the algorithm is intrinsic):
+//! - Only edge lengths and connectivity are used (the algorithm is intrinsic), read from
+//!   dg-mesh's [`dg_mesh::IntrinsicGeometry`] and [`dg_mesh::Topology`]:
 //!   [`GeodesicSolver::new`] takes a validated [`dg_mesh::TriMesh`],
+//!   [`GeodesicSolver::from_intrinsic`] a mesh's connectivity with given lengths and angles,
 //!   [`GeodesicSolver::try_from_arrays`] raw positions and counter-clockwise triangles.
 //! - Generic over [`dg_core::Real`] (`f32` and `f64`); tolerances are relative to edge
 //!   lengths (`0.01 √ε · L`). Degenerate (zero-area, needle, very obtuse) triangles are
@@ -39,9 +41,16 @@
 //!   at the crossing point (triangle inequality);
 //! - a distance cap and degenerate (zero-width) windows.
 //!
-//! Saddle vertices (angle sum > 2π) and boundary vertices become pseudo-sources
-//! (`σ = d(v)`) once their distance is settled. The working memory is the pending windows
-//! only ([`GeodesicStats::peak_windows`], ~56 bytes each for `f64`) plus `O(V + F)`.
+//! Saddle vertices (angle sum > 2π) and reflex boundary vertices (angle sum > π) become
+//! pseudo-sources (`σ = d(v)`) once their distance is settled; at flat and convex vertices no
+//! shortest path bends, so they emit nothing. The working memory is the pending windows only
+//! ([`GeodesicStats::peak_windows`], ~48 bytes each for `f64`) plus `O(V + F)`.
+//!
+//! # Layout
+//! `geometry` packs the frames of the half-edges from dg-mesh's intrinsic layer; `window`
+//! holds the window algebra (pure functions: distances, ties of two windows, trimming,
+//! the child windows of a face crossing); `engine` the propagation; `api` the public types;
+//! `path` the tracing of shortest paths.
 //!
 //! # References
 //! - J. S. B. Mitchell, D. M. Mount, C. H. Papadimitriou, "The discrete geodesic problem",
@@ -64,8 +73,7 @@
 //! let f = vec![[0, 1, 3], [0, 3, 2], [2, 3, 5], [2, 5, 4]];
 //! let mesh = TriMesh::try_new(p, f)?;
 //! let solver = GeodesicSolver::new(&mesh);
-//! let mut options = GeodesicOptions::default();
-//! options.keep_windows = true; // for distances inside faces
+//! let options = GeodesicOptions::default().with_keep_windows(true); // for points in faces
 //! let field = solver.solve(&[GeodesicSource::Vertex(VertexId(0))], &options)?;
 //! let d = field.distances();
 //! assert!((d[5] - 5f64.sqrt()).abs() < 1e-14); // the straight line in the plane
@@ -78,12 +86,14 @@
 //! ```
 #![deny(missing_docs)]
 
-mod connectivity;
+mod api;
+mod engine;
 mod error;
-mod solver;
+mod geometry;
+mod window;
 
-pub use error::GeodesicError;
-pub use solver::{
+pub use api::{
     GeodesicField, GeodesicOptions, GeodesicSolver, GeodesicSource, GeodesicStats,
     exact_geodesic_distance, exact_geodesic_distance_with,
 };
+pub use error::GeodesicError;

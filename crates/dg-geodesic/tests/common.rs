@@ -36,10 +36,10 @@ pub mod tol {
         to_f64(epsilon::<T>()) * 1024.0 * scale
     }
 
-    /// Agreement with an independent exact implementation (the shared MMP reference):
-    /// `1e-9 × scale` (the target; the peers differ among themselves up to 8e-9).
+    /// Agreement with the stored MMP reference: `1e-12 × scale` (both are exact; what is
+    /// left is round-off of two different window chains).
     pub fn reference(scale: f64) -> f64 {
-        1e-9 * scale
+        1e-12 * scale
     }
 }
 

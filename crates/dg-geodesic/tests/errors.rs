@@ -35,8 +35,7 @@ fn bad_sources_and_options_are_reported() {
         ));
     }
     for cap in [-1.0, f64::NAN] {
-        let mut options = GeodesicOptions::default();
-        options.max_distance = Some(cap);
+        let options = GeodesicOptions::default().with_max_distance(cap);
         assert!(matches!(
             solver.distances_with(&[GeodesicSource::Vertex(VertexId(0))], &options),
             Err(GeodesicError::InvalidMaxDistance { .. })
@@ -62,26 +61,31 @@ fn bad_raw_arrays_are_reported() {
         Vector3::new(1.0, 0.0, 0.0),
         Vector3::new(0.0, 1.0, 0.0),
     ];
+    use dg_mesh::MeshError;
     assert!(matches!(
         GeodesicSolver::try_from_arrays(&p, &[[0, 1, 3]]),
-        Err(GeodesicError::FaceIndexOutOfRange {
-            face: 0,
-            vertex: 3,
+        Err(GeodesicError::InvalidMesh(MeshError::IndexOutOfRange {
+            index: 3,
             ..
-        })
+        }))
     ));
     assert!(matches!(
         GeodesicSolver::try_from_arrays(&p, &[[0, 1, 1]]),
-        Err(GeodesicError::RepeatedVertexInFace { face: 0, .. })
+        Err(GeodesicError::InvalidMesh(MeshError::RepeatedIndex { .. }))
     ));
     assert!(matches!(
         GeodesicSolver::try_from_arrays(&p, &[[0, 1, 2], [0, 1, 2]]),
-        Err(GeodesicError::NonManifoldEdge { face: 1, .. })
+        Err(GeodesicError::InvalidMesh(
+            MeshError::InconsistentOrientation { .. } | MeshError::NonManifoldEdge { .. }
+        ))
     ));
     let mut q = p.clone();
     q[2].x = f64::INFINITY;
+    let err = GeodesicSolver::try_from_arrays(&q, &[[0, 1, 2]]).unwrap_err();
     assert!(matches!(
-        GeodesicSolver::try_from_arrays(&q, &[[0, 1, 2]]),
-        Err(GeodesicError::NonFiniteCoordinate { vertex: 2 })
+        err,
+        GeodesicError::InvalidMesh(MeshError::NonFiniteCoordinate { .. })
     ));
+    // The mesh error is kept as the source.
+    assert!(std::error::Error::source(&err).is_some());
 }

@@ -122,8 +122,7 @@ macro_rules! property_tests {
                 let mesh = plane();
                 let diag = diagonal(&mesh);
                 let s = nearest_vertex(&mesh, Vector3::new(0.3, 0.2, 0.0));
-                let mut options = GeodesicOptions::default();
-                options.keep_windows = true;
+                let options = GeodesicOptions::default().with_keep_windows(true);
                 let field = GeodesicSolver::new(&mesh)
                     .solve(&[vsrc(s)], &options)
                     .unwrap();
@@ -269,8 +268,7 @@ macro_rules! property_tests {
                 let mut sorted = as_f64(full.distances());
                 sorted.sort_by(f64::total_cmp);
                 let cap = sorted[sorted.len() / 3];
-                let mut options = GeodesicOptions::default();
-                options.max_distance = Some(lit::<T>(cap));
+                let options = GeodesicOptions::default().with_max_distance(lit::<T>(cap));
                 let capped = solver.solve(&[vsrc(7)], &options).unwrap();
                 let (a, b) = (as_f64(full.distances()), as_f64(capped.distances()));
                 for v in 0..a.len() {

@@ -1,0 +1,158 @@
+//! The per-half-edge frames the propagation reads, taken from dg-mesh's intrinsic layer.
+//!
+//! Everything comes from [`dg_mesh::Topology`] (twins, outgoing half-edges of every vertex,
+//! boundary flags) and [`dg_mesh::IntrinsicGeometry`] (lengths, corner angles, angle sums);
+//! this module only packs the values one window crossing reads into one record per half-edge
+//! for memory locality.
+//!
+//! Half-edge `h = 3 f + k` runs from corner `k` to corner `k + 1 (mod 3)` of face `f` with the
+//! face on its left ([`dg_mesh::HalfEdgeId`]). The *frame* of `h` puts its start at `(0, 0)`,
+//! its end at `(L, 0)` and the opposite corner at `(cx, cy)`, `cy >= 0`
+//! ([`dg_mesh::IntrinsicGeometry::opposite_corner`]).
+
+use dg_core::{Real, lit};
+use dg_mesh::{HalfEdgeId, IntrinsicGeometry, Topology, VertexId};
+
+/// Marker for "no twin" (boundary half-edge) and "no window".
+pub(crate) const NONE: u32 = u32::MAX;
+
+/// What crossing the face of one half-edge reads.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct HalfEdge<T> {
+    /// Length.
+    pub len: T,
+    /// Opposite corner x in the frame.
+    pub cx: T,
+    /// Opposite corner y in the frame (`>= 0`).
+    pub cy: T,
+    /// Twin half-edge or [`NONE`].
+    pub twin: u32,
+    /// Start vertex.
+    pub start: u32,
+    /// End vertex.
+    pub end: u32,
+    /// Opposite vertex.
+    pub opp: u32,
+}
+
+/// Packed frames, vertex stars and pseudo-source flags of a mesh.
+#[derive(Clone, Debug)]
+pub(crate) struct Frames<T> {
+    /// Number of vertices.
+    pub n_vertices: usize,
+    /// Corners of every face.
+    pub faces: Vec<[u32; 3]>,
+    /// Every half-edge.
+    pub he: Vec<HalfEdge<T>>,
+    /// CSR offsets of the outgoing half-edges of every vertex.
+    pub vstart: Vec<u32>,
+    /// Outgoing half-edges `3 f + k` (the vertex is corner `k` of face `f`).
+    pub vout: Vec<u32>,
+    /// True for vertices that emit pseudo-sources (see [`is_pseudo_source`]).
+    pub pseudo: Vec<bool>,
+    /// Smallest positive incident edge length of every vertex (scale of its tolerances; 1
+    /// if it has none).
+    pub vscale: Vec<T>,
+}
+
+/// Relative tolerance used everywhere: `0.01 √ε` (≈1.5e-10 for f64, ≈3.5e-6 for f32).
+pub(crate) fn rel_tol<T: Real>() -> T {
+    dg_core::epsilon::<T>().sqrt() * lit::<T>(0.01)
+}
+
+/// Whether shortest paths can bend at a vertex, so that it must emit pseudo-source windows:
+/// an interior vertex whose angle sum exceeds `2π` (a saddle) or a boundary vertex whose
+/// angle sum exceeds `π` (a reflex corner of the boundary). At a convex or flat vertex a
+/// path through it is never shorter than the straight paths beside it, so its windows would
+/// only tie with (or lose to) the direct ones. The comparison is relative, `Θ > full (1 + τ)`.
+pub(crate) fn is_pseudo_source<T: Real>(angle_sum: T, boundary: bool) -> bool {
+    let full = if boundary { T::pi() } else { T::two_pi() };
+    angle_sum > full * (T::one() + rel_tol::<T>())
+}
+
+impl<T: Real> Frames<T> {
+    /// Packs the frames of a mesh with the given connectivity and intrinsic geometry.
+    pub fn new(faces: &[[u32; 3]], topology: &Topology, geometry: &IntrinsicGeometry<T>) -> Self {
+        let n_vertices = topology.n_vertices();
+        let nh = topology.n_half_edges();
+        let he = (0..nh)
+            .map(|h| {
+                let id = HalfEdgeId(h as u32);
+                let f = faces[h / 3];
+                let k = h % 3;
+                let c = geometry.opposite_corner(id);
+                HalfEdge {
+                    len: geometry.length(id),
+                    cx: c.x,
+                    cy: c.y.max(T::zero()),
+                    twin: topology.twin(id).map_or(NONE, |t| t.0),
+                    start: f[k],
+                    end: f[(k + 1) % 3],
+                    opp: f[(k + 2) % 3],
+                }
+            })
+            .collect::<Vec<_>>();
+        let mut vstart = Vec::with_capacity(n_vertices + 1);
+        let mut vout = Vec::with_capacity(nh);
+        vstart.push(0u32);
+        let mut pseudo = Vec::with_capacity(n_vertices);
+        let mut vscale = Vec::with_capacity(n_vertices);
+        for v in 0..n_vertices {
+            let vid = VertexId(v as u32);
+            let out = topology.vertex_half_edges(vid);
+            vout.extend(out.iter().map(|h| h.0));
+            vstart.push(vout.len() as u32);
+            pseudo.push(is_pseudo_source(
+                geometry.angle_sum(vid),
+                topology.is_boundary_vertex(vid),
+            ));
+            let mut s = T::max_value().unwrap_or(T::one());
+            for h in out {
+                for l in [geometry.length(*h), geometry.length(h.prev())] {
+                    if l > T::zero() {
+                        s = s.min(l);
+                    }
+                }
+            }
+            vscale.push(if s == T::max_value().unwrap_or(T::one()) {
+                T::one()
+            } else {
+                s
+            });
+        }
+        Self {
+            n_vertices,
+            faces: faces.to_vec(),
+            he,
+            vstart,
+            vout,
+            pseudo,
+            vscale,
+        }
+    }
+
+    /// Next half-edge in the face (end -> opposite).
+    #[inline(always)]
+    pub fn next(h: u32) -> u32 {
+        HalfEdgeId(h).next().0
+    }
+
+    /// Previous half-edge in the face (opposite -> start).
+    #[inline(always)]
+    pub fn prev(h: u32) -> u32 {
+        HalfEdgeId(h).prev().0
+    }
+
+    /// Outgoing half-edges of vertex `v` (counter-clockwise).
+    #[inline(always)]
+    pub fn out(&self, v: usize) -> &[u32] {
+        &self.vout[self.vstart[v] as usize..self.vstart[v + 1] as usize]
+    }
+
+    /// Corner positions of face `f` in the frame of its first half-edge `3 f`.
+    #[inline]
+    pub fn face_corners(&self, f: usize) -> [[T; 2]; 3] {
+        let e = &self.he[3 * f];
+        [[T::zero(), T::zero()], [e.len, T::zero()], [e.cx, e.cy]]
+    }
+}

@@ -1,0 +1,536 @@
+//! The window algebra: pure functions of windows in the frame of one half-edge.
+//!
+//! A window lives on half-edge `h` and waits to cross the face of `h`. In the frame of `h`
+//! (start `(0,0)`, end `(L,0)`, opposite corner `c = (cx, cy)`, `cy >= 0`) it holds an
+//! interval `[b0, b1]` of the edge, the unfolded image `s = (sx, sy)`, `sy <= 0`, of its
+//! (pseudo-)source and the distance `σ` of that source: `D(x) = σ + |x - s|`.
+//!
+//! Differences of two such distances are formed without cancellation: `|x - a| - |x - b| =
+//! (b - a)·((x - a) + (x - b)) / (|x - a| + |x - b|)`, and the quadratic whose roots are the
+//! ties of two windows has its coefficients in factored form, then its roots are polished by
+//! Newton steps on that accurate difference. Far from the source (`|s| ≫ L`) the squares
+//! `|s|²` carry no information at the scale of the edge; these forms keep the relative
+//! tolerances meaningful there.
+
+use dg_core::{Real, lit};
+
+use crate::geometry::NONE;
+
+/// A window (see the [module docs](self)).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Window<T> {
+    pub b0: T,
+    pub b1: T,
+    pub sx: T,
+    pub sy: T,
+    pub sigma: T,
+    pub he: u32,
+    pub id: u32,
+}
+
+impl<T: Real> Window<T> {
+    /// A window with the given interval, source image and source distance on half-edge `he`.
+    #[inline(always)]
+    pub fn new(he: u32, b0: T, b1: T, sx: T, sy: T, sigma: T) -> Self {
+        Self {
+            b0,
+            b1,
+            sx,
+            sy,
+            sigma,
+            he,
+            id: NONE,
+        }
+    }
+
+    /// `D(x) = σ + |x - s|`.
+    #[inline(always)]
+    pub fn dist_at(&self, x: T) -> T {
+        let dx = x - self.sx;
+        self.sigma + (dx * dx + self.sy * self.sy).sqrt()
+    }
+
+    /// Smallest distance on the interval.
+    #[inline(always)]
+    pub fn min_dist(&self) -> T {
+        self.dist_at(self.sx.max(self.b0).min(self.b1))
+    }
+
+    /// Lower bound of `D` on `[lo, hi]` (distance to the closest point).
+    #[inline(always)]
+    pub fn lower_on(&self, lo: T, hi: T) -> T {
+        self.dist_at(self.sx.max(lo).min(hi))
+    }
+
+    /// Where the ray from the source to the point `(qx, qy)` (`qy >= 0`) crosses the edge
+    /// (the line `y = 0`); `qx` if the point is on the edge.
+    #[inline(always)]
+    pub fn crossing(&self, qx: T, qy: T) -> T {
+        let den = qy - self.sy;
+        if den > T::zero() {
+            self.sx + (qx - self.sx) * (-self.sy) / den
+        } else {
+            qx
+        }
+    }
+
+    /// Distance carried to the point `(qx, qy)` of the face.
+    #[inline(always)]
+    pub fn dist_to(&self, qx: T, qy: T) -> T {
+        self.sigma + dist2([qx, qy], [self.sx, self.sy])
+    }
+}
+
+/// Euclidean distance of two points of the plane.
+#[inline(always)]
+pub(crate) fn dist2<T: Real>(a: [T; 2], b: [T; 2]) -> T {
+    let dx = a[0] - b[0];
+    let dy = a[1] - b[1];
+    (dx * dx + dy * dy).sqrt()
+}
+
+/// `D_b(x) - D_a(x)` without cancellation of the large terms.
+#[inline]
+pub(crate) fn diff_at<T: Real>(a: &Window<T>, b: &Window<T>, x: T) -> T {
+    let (ax, ay) = (x - a.sx, -a.sy);
+    let (bx, by) = (x - b.sx, -b.sy);
+    let ra = (ax * ax + ay * ay).sqrt();
+    let rb = (bx * bx + by * by).sqrt();
+    let sum = ra + rb;
+    // rb² - ra² = (xb - xa)·(xb + xa) with xb - xa = a.s - b.s.
+    let num = (a.sx - b.sx) * (bx + ax) + (a.sy - b.sy) * (by + ay);
+    let dr = if sum > T::zero() {
+        num / sum
+    } else {
+        T::zero()
+    };
+    (b.sigma - a.sigma) + dr
+}
+
+/// Derivative of [`diff_at`] in `x`.
+#[inline]
+fn diff_slope<T: Real>(a: &Window<T>, b: &Window<T>, x: T) -> T {
+    let ra = dist2([x, T::zero()], [a.sx, a.sy]);
+    let rb = dist2([x, T::zero()], [b.sx, b.sy]);
+    let mut s = T::zero();
+    if rb > T::zero() {
+        s += (x - b.sx) / rb;
+    }
+    if ra > T::zero() {
+        s -= (x - a.sx) / ra;
+    }
+    s
+}
+
+/// Trims `w` against the walks from the endpoints of its edge of length `l`, whose
+/// distances are `dp` (start) and `dq` (end); false if nothing is left (or less than the
+/// minimum width).
+///
+/// `P` beats `x` iff `dp + x < D(x)`, and `D(x) - x` is non-increasing, so `P`'s advantage
+/// is smallest at `b1`; `Q` beats `x` iff `dq + (L - x) < D(x)` and `D(x) + x` is
+/// non-decreasing. The boundary of the beaten end piece solves a linear equation.
+/// (Comparisons with an infinite endpoint distance are false.)
+#[inline]
+pub(crate) fn trim_by_endpoints<T: Real>(w: &mut Window<T>, l: T, dp: T, dq: T, tol: T) -> bool {
+    let d1 = w.dist_at(w.b1);
+    if dp + w.b1 < d1 - tol {
+        return false;
+    }
+    let d0 = w.dist_at(w.b0);
+    if dq + (l - w.b0) < d0 - tol {
+        return false;
+    }
+    let two = two::<T>();
+    if dp + w.b0 < d0 - tol {
+        // dp + x = σ + |x - s|  <=>  x = (|s|² - c²) / (2 (c + sx)), c = dp - σ.
+        let c = dp - w.sigma;
+        let den = (c + w.sx) * two;
+        if den.abs() > T::zero() {
+            let r = dist2([w.sx, w.sy], [T::zero(), T::zero()]);
+            let x = (r - c) * (r + c) / den;
+            if x.is_finite() {
+                w.b0 = x.max(w.b0).min(w.b1);
+                // D(b0) = dp + b0 at the new end.
+                if dq + (l - w.b0) < dp + w.b0 - tol {
+                    return false;
+                }
+            }
+        }
+    }
+    if dq + (l - w.b1) < d1 - tol {
+        let c = dq - w.sigma;
+        let sxm = l - w.sx;
+        let den = (c + sxm) * two;
+        if den.abs() > T::zero() {
+            let r = dist2([sxm, w.sy], [T::zero(), T::zero()]);
+            let y = (r - c) * (r + c) / den;
+            if y.is_finite() {
+                w.b1 = (l - y).max(w.b0).min(w.b1);
+                if dp + w.b1 < dq + (l - w.b1) - tol {
+                    return false;
+                }
+            }
+        }
+    }
+    w.b1 - w.b0 > min_width(tol)
+}
+
+/// Windows narrower than this (relative to the edge tolerance) are dropped.
+#[inline(always)]
+pub(crate) fn min_width<T: Real>(tol: T) -> T {
+    tol * lit::<T>(1e-3)
+}
+
+#[inline(always)]
+fn two<T: Real>() -> T {
+    T::one() + T::one()
+}
+
+/// The ties `D_a(x) = D_b(x)` inside `(lo, hi)`, at most two, sorted; `n` of them valid.
+fn ties<T: Real>(a: &Window<T>, b: &Window<T>, lo: T, hi: T) -> ([T; 2], usize) {
+    // Local origin at lo: A = a.s - lo, B = b.s - lo, X = (t, 0).
+    let (ax, ay) = (a.sx - lo, a.sy);
+    let (bx, by) = (b.sx - lo, b.sy);
+    let k = b.sigma - a.sigma;
+    let ra0 = dist2([ax, ay], [T::zero(), T::zero()]);
+    let rb0 = dist2([bx, by], [T::zero(), T::zero()]);
+    let sum0 = ra0 + rb0;
+    // Δ = ra0 - rb0 from (A - B)·(A + B) / (ra0 + rb0).
+    let delta = if sum0 > T::zero() {
+        ((ax - bx) * (ax + bx) + (ay - by) * (ay + by)) / sum0
+    } else {
+        T::zero()
+    };
+    let two = two::<T>();
+    let four = two * two;
+    // g(t) = ra² - rb² - k² = g0 + g1 t; equation g² = 4 k² rb².
+    let g0 = (delta - k) * (delta + k) + two * delta * rb0;
+    let g1 = two * (bx - ax);
+    let qa = four * ((bx - ax) - k) * ((bx - ax) + k);
+    let qb = two * g0 * g1 + four * two * k * k * bx;
+    let qc = ((delta - k) * (sum0 + k)) * ((delta + k) * (sum0 - k));
+    let mut roots = [T::zero(); 2];
+    let mut n = 0;
+    let len = hi - lo;
+    let mut push = |t: T| {
+        if t.is_finite() && t > T::zero() && t < len && n < 2 {
+            roots[n] = t;
+            n += 1;
+        }
+    };
+    let scale = qa.abs().max(qb.abs()).max(qc.abs());
+    if scale > T::zero() {
+        if qa.abs() > scale * dg_core::epsilon::<T>() * lit::<T>(16.0) {
+            let disc = qb * qb - qa * qc * four;
+            if disc >= T::zero() {
+                let sq = disc.sqrt();
+                let q = if qb >= T::zero() {
+                    -(qb + sq) / two
+                } else {
+                    (sq - qb) / two
+                };
+                let r1 = q / qa;
+                let r2 = if q != T::zero() { qc / q } else { r1 };
+                push(r1);
+                if r2 != r1 {
+                    push(r2);
+                }
+            }
+        } else if qb.abs() > T::zero() {
+            push(-qc / qb);
+        }
+    }
+    // Polish on the accurate difference (the squared equation also has the roots of
+    // ra - rb = -k; a polished point that is not a tie is harmless: it only splits an
+    // interval whose sides are classified separately).
+    let mut out = [hi; 2];
+    for (i, r) in roots[..n].iter().enumerate() {
+        let mut x = lo + *r;
+        for _ in 0..2 {
+            let f = diff_at(a, b, x);
+            let s = diff_slope(a, b, x);
+            if s.abs() > T::zero() {
+                let nx = x - f / s;
+                if nx.is_finite() {
+                    x = nx.max(lo).min(hi);
+                }
+            }
+        }
+        out[i] = x;
+    }
+    if n == 2 && out[0] > out[1] {
+        out.swap(0, 1);
+    }
+    (out, n)
+}
+
+/// Pairwise check of two windows on the same half-edge: removes from the ends of each the
+/// parts of their overlap where the other is strictly shorter (`new` also loses exact
+/// near-ties, so duplicates die). Interior pieces are kept (conservative). `old` is only
+/// trimmed if `old_pending`. Returns `(new alive, old alive)`.
+pub(crate) fn trim_pair<T: Real>(
+    new: &mut Window<T>,
+    old: &mut Window<T>,
+    old_pending: bool,
+    tol: T,
+) -> (bool, bool) {
+    let lo = new.b0.max(old.b0);
+    let hi = new.b1.min(old.b1);
+    if lo > hi {
+        return (true, true);
+    }
+    let tie = tol * lit::<T>(1e-2);
+    // Cheap rejection: the cone maximum on an interval is at an end.
+    let (n_lo, n_hi) = (new.dist_at(lo), new.dist_at(hi));
+    let (o_lo, o_hi) = (old.dist_at(lo), old.dist_at(hi));
+    let old_can_beat = old.lower_on(lo, hi) < n_lo.max(n_hi) + tie;
+    let new_can_beat = old_pending && new.lower_on(lo, hi) < o_lo.max(o_hi) - tol;
+    if !old_can_beat && !new_can_beat {
+        return (true, true);
+    }
+    // diff = D_old - D_new at the ends, without cancellation.
+    let (d_lo, d_hi) = (diff_at(new, old, lo), diff_at(new, old, hi));
+    // Both distances are 1-Lipschitz, so diff is 2-Lipschitz: if the end values are far
+    // enough from 0 compared with the overlap length, diff keeps its sign.
+    let reach = (hi - lo + tol) * two::<T>();
+    if d_lo + d_hi > reach && d_lo > tol && d_hi > tol {
+        // The new window is shorter on the whole overlap.
+        let alive = !old_pending || cut_ends(old, lo, hi, &[lo, hi], &[true]);
+        return (true, alive);
+    }
+    if d_lo + d_hi < -reach && d_lo < -tol && d_hi < -tol {
+        // The old window is shorter on the whole overlap.
+        return (cut_ends(new, lo, hi, &[lo, hi], &[true]), true);
+    }
+    let (r, nr) = ties(new, old, lo, hi);
+    let mut pts = [lo, hi, hi, hi];
+    pts[1..1 + nr].copy_from_slice(&r[..nr]);
+    pts[1 + nr] = hi;
+    let n = nr + 2;
+    let p = &pts[..n];
+    let m = n - 1;
+    let half = lit::<T>(0.5);
+    let mut at = [T::zero(); 4];
+    at[0] = d_lo;
+    at[m] = d_hi;
+    // Sub-interval i = [p[i], p[i+1]]: who is shorter (at its midpoint, and not clearly
+    // longer at its ends).
+    let mut new_bad = [false; 3];
+    let mut old_bad = [false; 3];
+    for i in 0..m {
+        let xm = (p[i] + p[i + 1]) * half;
+        let dm = diff_at(new, old, xm);
+        let (d0, d1) = (at[i], at[i + 1]);
+        new_bad[i] = old_can_beat && dm < tie && d0 <= tol && d1 <= tol;
+        old_bad[i] = new_can_beat && dm > tol && d0 >= -tol && d1 >= -tol;
+    }
+    let new_alive = cut_ends(new, lo, hi, p, &new_bad[..m]);
+    let old_alive = if old_pending {
+        cut_ends(old, lo, hi, p, &old_bad[..m])
+    } else {
+        true
+    };
+    (new_alive, old_alive)
+}
+
+/// Removes the beaten sub-intervals `bad` of the overlap `[lo, hi]` (break points `p`) that
+/// touch an end of `w`; false if all of `w` is beaten.
+fn cut_ends<T: Real>(w: &mut Window<T>, lo: T, hi: T, p: &[T], bad: &[bool]) -> bool {
+    let m = bad.len();
+    let left_open = lo <= w.b0;
+    let right_open = hi >= w.b1;
+    if left_open && right_open && bad.iter().all(|x| *x) {
+        return false;
+    }
+    if left_open {
+        let mut i = 0;
+        while i < m && bad[i] {
+            i += 1;
+        }
+        if i > 0 {
+            w.b0 = p[i];
+        }
+    }
+    if right_open {
+        let mut i = m;
+        while i > 0 && bad[i - 1] {
+            i -= 1;
+        }
+        if i < m {
+            w.b1 = p[i];
+        }
+    }
+    w.b1 >= w.b0
+}
+
+/// The face a window crosses, in the window's frame.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Face<T> {
+    /// Length of the window's edge.
+    pub l: T,
+    /// Opposite corner.
+    pub cx: T,
+    /// Opposite corner (`>= 0`).
+    pub cy: T,
+}
+
+/// Which of the two other edges of the face a child leaves through.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Side {
+    /// The edge from the opposite corner to the start (`prev` of the window's half-edge).
+    Start,
+    /// The edge from the end to the opposite corner (`next`).
+    End,
+}
+
+/// The child of `w` for the rays entering at `u ∈ [lo, hi]` and leaving through the edge of
+/// `side`, whose length is `lout`, in the frame of that edge's twin (the next face's
+/// half-edge): `(b0, b1, sx, sy)`. `xc` is where the ray to the opposite corner enters;
+/// the rays on the `Start` side are those with `u <= xc`.
+///
+/// The `End` side is the `Start` side of the mirrored frame `x -> L - x`: one routine for
+/// both.
+#[inline]
+pub(crate) fn child<T: Real>(
+    w: &Window<T>,
+    face: Face<T>,
+    side: Side,
+    lout: T,
+    xc: T,
+    lo: T,
+    hi: T,
+) -> Option<[T; 4]> {
+    if lo > hi || lout <= T::zero() {
+        return None;
+    }
+    let l = face.l;
+    let (cx, sx, xc, lo, hi) = match side {
+        Side::Start => (face.cx, w.sx, xc, lo, hi),
+        Side::End => (l - face.cx, l - w.sx, l - xc, l - hi, l - lo),
+    };
+    let (cy, sy) = (face.cy, w.sy);
+    // Exit parameter along start -> opposite corner of the ray entering at u.
+    let exit = |u: T| -> T {
+        if u >= xc {
+            return T::one();
+        }
+        let den = (u - sx) * cy + sy * cx;
+        if den.abs() > T::zero() {
+            let t = sy * u / den;
+            if t.is_finite() {
+                return t.max(T::zero()).min(T::one());
+            }
+        }
+        T::one()
+    };
+    let (t0, t1) = (exit(lo), exit(hi));
+    let (dx, dy) = (cx / lout, cy / lout);
+    let nsx = sx * dx + sy * dy;
+    let nsy = (dx * sy - dy * sx).min(T::zero());
+    Some(match side {
+        Side::Start => [t0 * lout, t1 * lout, nsx, nsy],
+        Side::End => [
+            (T::one() - t1) * lout,
+            (T::one() - t0) * lout,
+            lout - nsx,
+            nsy,
+        ],
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn w(b0: f64, b1: f64, sx: f64, sy: f64, sigma: f64) -> Window<f64> {
+        Window::new(0, b0, b1, sx, sy, sigma)
+    }
+
+    #[test]
+    fn difference_is_exact_far_from_the_sources() {
+        // Two sources 1e4 away, nearly collinear with the edge: the naive difference of the
+        // square roots loses about 1e-12 of 1e-8; the factored one keeps it.
+        let a = w(0.0, 1.0, -1e4, -0.5, 0.0);
+        let b = w(0.0, 1.0, -1e4 + 1.0, -0.5 - 1e-4, 1.0);
+        for x in [0.0, 0.25, 1.0] {
+            let ra = ((x + 1e4f64).powi(2) + 0.25).sqrt();
+            let rb = ((x + 1e4 - 1.0f64).powi(2) + (0.5f64 + 1e-4).powi(2)).sqrt();
+            // Reference in extended form: rb - ra = (rb² - ra²) / (rb + ra).
+            let num = (x + 1e4 - 1.0).powi(2) - (x + 1e4).powi(2) + (0.5f64 + 1e-4).powi(2) - 0.25;
+            let exact = 1.0 + num / (ra + rb);
+            assert!((diff_at(&a, &b, x) - exact).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn ties_are_roots_of_the_difference() {
+        // Sources on either side of the middle of the edge, equal σ: one tie at x = 0.5.
+        let a = w(0.0, 1.0, 0.2, -1.0, 0.0);
+        let b = w(0.0, 1.0, 0.8, -1.0, 0.0);
+        let (r, n) = ties(&a, &b, 0.0, 1.0);
+        assert_eq!(n, 1);
+        assert!((r[0] - 0.5).abs() < 1e-15);
+        // Far away and nearly tied: the root is still a zero of the accurate difference.
+        let a = w(0.0, 1.0, -3e4, -0.3, 0.0);
+        let b = w(0.0, 1.0, -3e4 + 2.0, -0.31, 2.0 - 1e-9);
+        let (r, n) = ties(&a, &b, 0.0, 1.0);
+        for x in &r[..n] {
+            assert!(diff_at(&a, &b, *x).abs() < 1e-13, "{}", diff_at(&a, &b, *x));
+        }
+    }
+
+    #[test]
+    fn pair_trimming_keeps_the_shorter_window_at_each_point() {
+        let mut a = w(0.0, 1.0, 0.2, -1.0, 0.0);
+        let mut b = w(0.0, 1.0, 0.8, -1.0, 0.0);
+        let (na, nb) = trim_pair(&mut a, &mut b, true, 1e-10);
+        assert!(na && nb);
+        assert!((a.b1 - 0.5).abs() < 1e-15 && a.b0 == 0.0);
+        assert!((b.b0 - 0.5).abs() < 1e-15 && b.b1 == 1.0);
+        // A duplicate dies.
+        let mut c = w(0.0, 1.0, 0.2, -1.0, 0.0);
+        let mut d = c;
+        let (nc, nd) = trim_pair(&mut c, &mut d, true, 1e-10);
+        assert!(!nc && nd);
+    }
+
+    #[test]
+    fn endpoint_walks_cut_the_beaten_ends() {
+        // A source straight below x = 0.9 at depth 1 with σ = 0: D(0) = √1.81; the start
+        // vertex at distance 0.2 beats the window where 0.2 + x < D(x).
+        let mut a = w(0.0, 1.0, 0.9, -1.0, 0.0);
+        assert!(trim_by_endpoints(&mut a, 1.0, 0.2, f64::INFINITY, 1e-10));
+        assert!((0.2 + a.b0 - a.dist_at(a.b0)).abs() < 1e-14);
+        assert_eq!(a.b1, 1.0);
+        // Both ends close: nothing is left.
+        let mut b = w(0.0, 1.0, 0.5, -1.0, 0.0);
+        assert!(!trim_by_endpoints(&mut b, 1.0, 0.0, 0.0, 1e-10));
+    }
+
+    #[test]
+    fn children_on_both_sides_are_mirror_images() {
+        // An isosceles face (base 2, apex (1, 1)) and a source straight below its middle:
+        // the two children are mirror images with the same distances.
+        let face = Face {
+            l: 2.0,
+            cx: 1.0,
+            cy: 1.0,
+        };
+        let lout = 2f64.sqrt();
+        let src = w(0.0, 2.0, 1.0, -1.0, 0.5);
+        let xc = src.crossing(1.0, 1.0);
+        assert!((xc - 1.0).abs() < 1e-15);
+        let s = child(&src, face, Side::Start, lout, xc, 0.0, xc).unwrap();
+        let e = child(&src, face, Side::End, lout, xc, xc, 2.0).unwrap();
+        assert!((s[0] - (lout - e[1])).abs() < 1e-14);
+        assert!((s[1] - (lout - e[0])).abs() < 1e-14);
+        assert!((s[2] - (lout - e[2])).abs() < 1e-14 && (s[3] - e[3]).abs() < 1e-14);
+        // The source is at distance √2 (1 + 1) / 2 ... from the start-side edge line y = x:
+        // |(1, -1)·(1, -1)/√2| = √2.
+        assert!((s[3] + 2f64.sqrt()).abs() < 1e-14);
+        // The child carries the same distances: at the apex end of the start edge.
+        let cw = Window::new(0, s[0], s[1], s[2], s[3], 0.5);
+        assert!((cw.dist_at(lout) - src.dist_to(1.0, 1.0)).abs() < 1e-14);
+        assert!((cw.dist_at(0.0) - src.dist_at(0.0)).abs() < 1e-14);
+    }
+}
