@@ -318,11 +318,12 @@ impl<'a, T: Real> Run<'a, T> {
         let l = e.len;
         let tol = self.tol * l;
         self.stats.windows_created += 1;
-        if w.b0 <= tol {
+        let reach = w.reach_tol(self.tol, l);
+        if w.b0 <= reach {
             let d = w.dist_at(T::zero());
             self.update_vertex(e.start, d);
         }
-        if w.b1 >= l - tol {
+        if w.b1 >= l - reach {
             let d = w.dist_at(l);
             self.update_vertex(e.end, d);
         }
@@ -414,7 +415,6 @@ impl<'a, T: Real> Run<'a, T> {
             }
             self.head[h] = NONE;
             let e = conn.he[h];
-            let tol = self.tol * e.len;
             while k != NONE {
                 let w = self.arena[k as usize];
                 self.free.push(k);
@@ -422,7 +422,8 @@ impl<'a, T: Real> Run<'a, T> {
                 let xc = w.crossing(e.cx, e.cy);
                 let dc = w.dist_to(e.cx, e.cy);
                 scratch.push((w, xc, dc));
-                if xc >= w.b0 - tol && xc <= w.b1 + tol {
+                let reach = w.reach_tol(self.tol, e.len);
+                if xc >= w.b0 - reach && xc <= w.b1 + reach {
                     self.update_vertex(c, dc);
                     let b = &mut self.barrier[h];
                     if dc < b.dist {
@@ -485,11 +486,12 @@ impl<'a, T: Real> Run<'a, T> {
         let tol = self.tol * l;
         if w.he == NONE || w.b1 - w.b0 <= min_width(tol) {
             // Boundary edge or degenerate width: only the covered endpoints learn a distance.
-            if w.b0 <= tol {
+            let reach = w.reach_tol(self.tol, l);
+            if w.b0 <= reach {
                 let d = w.dist_at(T::zero());
                 self.update_vertex(p, d);
             }
-            if w.b1 >= l - tol {
+            if w.b1 >= l - reach {
                 let d = w.dist_at(l);
                 self.update_vertex(q, d);
             }

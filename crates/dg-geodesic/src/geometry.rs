@@ -70,6 +70,15 @@ pub(crate) fn is_pseudo_source<T: Real>(angle_sum: T, boundary: bool) -> bool {
     angle_sum > full * (T::one() + rel_tol::<T>())
 }
 
+/// Whether half-edge `h` is shorter than `√ε` times the longest side of its face.
+fn is_degenerate_edge<T: Real>(geometry: &IntrinsicGeometry<T>, h: HalfEdgeId) -> bool {
+    let l = geometry.length(h);
+    let longest = l
+        .max(geometry.length(h.next()))
+        .max(geometry.length(h.prev()));
+    l <= longest * dg_core::epsilon::<T>().sqrt()
+}
+
 impl<T: Real> Frames<T> {
     /// Packs the frames of a mesh with the given connectivity and intrinsic geometry.
     pub fn new(faces: &[[u32; 3]], topology: &Topology, geometry: &IntrinsicGeometry<T>) -> Self {
@@ -102,10 +111,17 @@ impl<T: Real> Frames<T> {
             let out = topology.vertex_half_edges(vid);
             vout.extend(out.iter().map(|h| h.0));
             vstart.push(vout.len() as u32);
-            pseudo.push(is_pseudo_source(
-                geometry.angle_sum(vid),
-                topology.is_boundary_vertex(vid),
-            ));
+            // A vertex at the end of a degenerate edge emits too: its corner angles (and so
+            // its angle sum) are unreliable, and a saddle split into coincident vertices has
+            // no member whose own angle sum exceeds 2π. Emitting is always safe (it only
+            // adds windows that are never shorter than the true distance).
+            let degenerate = out.iter().any(|h| {
+                is_degenerate_edge(geometry, *h) || is_degenerate_edge(geometry, h.prev())
+            });
+            pseudo.push(
+                degenerate
+                    || is_pseudo_source(geometry.angle_sum(vid), topology.is_boundary_vertex(vid)),
+            );
             let mut s = T::max_value().unwrap_or(T::one());
             for h in out {
                 for l in [geometry.length(*h), geometry.length(h.prev())] {

@@ -50,6 +50,17 @@ impl<T: Real> Window<T> {
         self.sigma + (dx * dx + self.sy * self.sy).sqrt()
     }
 
+    /// Tolerance of "a ray of the window reaches this end of the edge (or the opposite
+    /// corner)": `rel` times the edge length `l` plus the size of the source image. The
+    /// rounding of an unfolded source grows with its distance (each unfolding rotates it),
+    /// so far from the source (a 1 × 10000 strip) an edge-relative tolerance alone loses the
+    /// rays that graze a vertex. Admitting a ray at an offset `δ` changes the distance it
+    /// carries only by `O(δ² / l)`.
+    #[inline(always)]
+    pub fn reach_tol(&self, rel: T, l: T) -> T {
+        rel * (l + self.sx.abs() + self.sy.abs())
+    }
+
     /// Smallest distance on the interval.
     #[inline(always)]
     pub fn min_dist(&self) -> T {

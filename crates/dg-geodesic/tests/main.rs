@@ -1,6 +1,7 @@
 //! Integration tests of dg-geodesic (one test binary).
 
 mod common;
+mod degenerate;
 mod errors;
 mod properties;
 mod reference;
