@@ -102,7 +102,13 @@ pub(crate) struct Run<'a, T> {
     next_id: u32,
     keep: bool,
     points: Vec<FacePoint<T>>,
-    scratch: Vec<(Window<T>, T, T)>,
+    /// One half-edge's windows while they are checked pairwise.
+    scratch: Vec<Window<T>>,
+    /// The surviving windows of one vertex pop, with their crossing and distance to the
+    /// opposite corner.
+    batch: Vec<(Window<T>, T, T)>,
+    /// Indices of the sweep's open windows.
+    active: Vec<usize>,
 }
 
 impl<'a, T: Real> Run<'a, T> {
@@ -137,6 +143,8 @@ impl<'a, T: Real> Run<'a, T> {
             keep: options.keep_windows(),
             points: Vec::new(),
             scratch: Vec::new(),
+            batch: Vec::new(),
+            active: Vec::new(),
         }
     }
 
@@ -342,42 +350,9 @@ impl<'a, T: Real> Run<'a, T> {
             self.stats.windows_pruned += 1;
             return;
         }
-        // Pairwise checks against the windows waiting on this half-edge.
+        // The pairwise checks against the other windows of this half-edge wait until it is
+        // propagated (`sweep`).
         let hu = h as usize;
-        let min_w = min_width(tol);
-        let mut prev = NONE;
-        let mut k = self.head[hu];
-        while k != NONE {
-            let next = self.link[k as usize];
-            let o = &mut self.arena[k as usize];
-            // Windows that merely touch (e.g. siblings split at a vertex) are left alone.
-            if o.b1 > w.b0 + tol && o.b0 < w.b1 - tol {
-                let (new_alive, old_alive) = trim_pair(&mut w, o, true, tol);
-                if !old_alive || o.b1 - o.b0 <= min_w {
-                    // Unlink and free the old window.
-                    if prev == NONE {
-                        self.head[hu] = next;
-                    } else {
-                        self.link[prev as usize] = next;
-                    }
-                    self.free.push(k);
-                    self.alive -= 1;
-                    self.stats.windows_pruned += 1;
-                    k = next;
-                    if !new_alive || w.b1 - w.b0 <= min_w {
-                        self.stats.windows_pruned += 1;
-                        return;
-                    }
-                    continue;
-                }
-                if !new_alive || w.b1 - w.b0 <= min_w {
-                    self.stats.windows_pruned += 1;
-                    return;
-                }
-            }
-            prev = k;
-            k = next;
-        }
         w.id = self.next_id;
         self.next_id = self.next_id.wrapping_add(1);
         let slot = if let Some(slot) = self.free.pop() {
@@ -400,13 +375,56 @@ impl<'a, T: Real> Run<'a, T> {
         }
     }
 
+    /// Pairwise checks of the windows of one half-edge, `ws` (taken from its pending list):
+    /// sorted by start, each is checked against the earlier survivors it overlaps (the same
+    /// pairs as checking every insertion against the whole list, in `O(k log k)` plus the
+    /// overlaps). Beaten windows get `he = NONE`.
+    fn sweep(&mut self, ws: &mut [Window<T>], tol: T, active: &mut Vec<usize>) {
+        if ws.len() < 2 {
+            return;
+        }
+        ws.sort_unstable_by(|a, b| {
+            a.b0.partial_cmp(&b.b0)
+                .unwrap_or(Ordering::Equal)
+                .then(a.id.cmp(&b.id))
+        });
+        let min_w = min_width(tol);
+        active.clear();
+        for i in 0..ws.len() {
+            let (done, rest) = ws.split_at_mut(i);
+            let w = &mut rest[0];
+            active.retain(|&j| done[j].he != NONE && done[j].b1 > w.b0 + tol);
+            for &j in active.iter() {
+                let o = &mut done[j];
+                if o.he == NONE || !(o.b1 > w.b0 + tol && o.b0 < w.b1 - tol) {
+                    continue;
+                }
+                let (new_alive, old_alive) = trim_pair(w, o, true, tol);
+                if !old_alive || o.b1 - o.b0 <= min_w {
+                    o.he = NONE;
+                    self.stats.windows_pruned += 1;
+                }
+                if !new_alive || w.b1 - w.b0 <= min_w {
+                    w.he = NONE;
+                    self.stats.windows_pruned += 1;
+                    break;
+                }
+            }
+            if w.he != NONE {
+                active.push(i);
+            }
+        }
+    }
+
     fn process_batch(&mut self, c: u32) {
         let conn = self.conn;
         self.pkey[c as usize] = u64::MAX;
         self.stats.vertex_pops += 1;
         let mut scratch = std::mem::take(&mut self.scratch);
-        scratch.clear();
-        // Pass 1: take the lists, distance to c, best ray per half-edge.
+        let mut batch = std::mem::take(&mut self.batch);
+        let mut active = std::mem::take(&mut self.active);
+        batch.clear();
+        // Pass 1: take the lists, check the pairs, distance to c, best ray per half-edge.
         for &out in conn.out(c as usize) {
             let h = Frames::<T>::next(out) as usize;
             let mut k = self.head[h];
@@ -415,13 +433,18 @@ impl<'a, T: Real> Run<'a, T> {
             }
             self.head[h] = NONE;
             let e = conn.he[h];
+            scratch.clear();
             while k != NONE {
-                let w = self.arena[k as usize];
+                scratch.push(self.arena[k as usize]);
                 self.free.push(k);
+                self.alive -= 1;
                 k = self.link[k as usize];
+            }
+            self.sweep(&mut scratch, self.tol * e.len, &mut active);
+            for w in scratch.iter().filter(|w| w.he != NONE) {
                 let xc = w.crossing(e.cx, e.cy);
                 let dc = w.dist_to(e.cx, e.cy);
-                scratch.push((w, xc, dc));
+                batch.push((*w, xc, dc));
                 let reach = w.reach_tol(self.tol, e.len);
                 if xc >= w.b0 - reach && xc <= w.b1 + reach {
                     self.update_vertex(c, dc);
@@ -437,8 +460,7 @@ impl<'a, T: Real> Run<'a, T> {
             }
         }
         // Pass 2: propagate.
-        for &(w, xc, dc) in scratch.iter() {
-            self.alive -= 1;
+        for &(w, xc, dc) in batch.iter() {
             let b = self.barrier[w.he as usize];
             let clip = (b.owner != w.id && dc >= b.dist).then_some(b.z);
             self.propagate(&w, xc, clip);
@@ -447,6 +469,8 @@ impl<'a, T: Real> Run<'a, T> {
             }
         }
         self.scratch = scratch;
+        self.batch = batch;
+        self.active = active;
     }
 
     /// Crosses the face of `w.he` and creates the children on the two other edges.

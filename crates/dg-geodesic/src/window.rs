@@ -67,12 +67,6 @@ impl<T: Real> Window<T> {
         self.dist_at(self.sx.max(self.b0).min(self.b1))
     }
 
-    /// Lower bound of `D` on `[lo, hi]` (distance to the closest point).
-    #[inline(always)]
-    pub fn lower_on(&self, lo: T, hi: T) -> T {
-        self.dist_at(self.sx.max(lo).min(hi))
-    }
-
     /// Where the ray from the source to the point `(qx, qy)` (`qy >= 0`) crosses the edge
     /// (the line `y = 0`); `qx` if the point is on the edge.
     #[inline(always)]
@@ -103,34 +97,23 @@ pub(crate) fn dist2<T: Real>(a: [T; 2], b: [T; 2]) -> T {
 /// `D_b(x) - D_a(x)` without cancellation of the large terms.
 #[inline]
 pub(crate) fn diff_at<T: Real>(a: &Window<T>, b: &Window<T>, x: T) -> T {
-    let (ax, ay) = (x - a.sx, -a.sy);
-    let (bx, by) = (x - b.sx, -b.sy);
-    let ra = (ax * ax + ay * ay).sqrt();
-    let rb = (bx * bx + by * by).sqrt();
+    let ra = dist2([x, T::zero()], [a.sx, a.sy]);
+    let rb = dist2([x, T::zero()], [b.sx, b.sy]);
+    diff_with(a, b, x, ra, rb)
+}
+
+/// [`diff_at`] with the distances `ra = |x - a.s|`, `rb = |x - b.s|` already known.
+#[inline(always)]
+fn diff_with<T: Real>(a: &Window<T>, b: &Window<T>, x: T, ra: T, rb: T) -> T {
     let sum = ra + rb;
     // rb² - ra² = (xb - xa)·(xb + xa) with xb - xa = a.s - b.s.
-    let num = (a.sx - b.sx) * (bx + ax) + (a.sy - b.sy) * (by + ay);
+    let num = (a.sx - b.sx) * ((x - b.sx) + (x - a.sx)) + (a.sy - b.sy) * (-b.sy - a.sy);
     let dr = if sum > T::zero() {
         num / sum
     } else {
         T::zero()
     };
     (b.sigma - a.sigma) + dr
-}
-
-/// Derivative of [`diff_at`] in `x`.
-#[inline]
-fn diff_slope<T: Real>(a: &Window<T>, b: &Window<T>, x: T) -> T {
-    let ra = dist2([x, T::zero()], [a.sx, a.sy]);
-    let rb = dist2([x, T::zero()], [b.sx, b.sy]);
-    let mut s = T::zero();
-    if rb > T::zero() {
-        s += (x - b.sx) / rb;
-    }
-    if ra > T::zero() {
-        s -= (x - a.sx) / ra;
-    }
-    s
 }
 
 /// Trims `w` against the walks from the endpoints of its edge of length `l`, whose
@@ -198,13 +181,12 @@ fn two<T: Real>() -> T {
 }
 
 /// The ties `D_a(x) = D_b(x)` inside `(lo, hi)`, at most two, sorted; `n` of them valid.
-fn ties<T: Real>(a: &Window<T>, b: &Window<T>, lo: T, hi: T) -> ([T; 2], usize) {
+/// `ra0`, `rb0` are the distances from `(lo, 0)` to the two sources.
+fn ties<T: Real>(a: &Window<T>, b: &Window<T>, lo: T, hi: T, ra0: T, rb0: T) -> ([T; 2], usize) {
     // Local origin at lo: A = a.s - lo, B = b.s - lo, X = (t, 0).
     let (ax, ay) = (a.sx - lo, a.sy);
     let (bx, by) = (b.sx - lo, b.sy);
     let k = b.sigma - a.sigma;
-    let ra0 = dist2([ax, ay], [T::zero(), T::zero()]);
-    let rb0 = dist2([bx, by], [T::zero(), T::zero()]);
     let sum0 = ra0 + rb0;
     // Δ = ra0 - rb0 from (A - B)·(A + B) / (ra0 + rb0).
     let delta = if sum0 > T::zero() {
@@ -255,11 +237,22 @@ fn ties<T: Real>(a: &Window<T>, b: &Window<T>, lo: T, hi: T) -> ([T; 2], usize) 
     // ra - rb = -k; a polished point that is not a tie is harmless: it only splits an
     // interval whose sides are classified separately).
     let mut out = [hi; 2];
+    // Near the sources (|s| within 64 overlap lengths) the factored coefficients are
+    // accurate as they are.
+    let far = ra0.max(rb0) > (len + len) * lit::<T>(32.0);
     for (i, r) in roots[..n].iter().enumerate() {
         let mut x = lo + *r;
-        for _ in 0..2 {
-            let f = diff_at(a, b, x);
-            let s = diff_slope(a, b, x);
+        for _ in 0..if far { 2 } else { 0 } {
+            let ra = dist2([x, T::zero()], [a.sx, a.sy]);
+            let rb = dist2([x, T::zero()], [b.sx, b.sy]);
+            let f = diff_with(a, b, x, ra, rb);
+            let mut s = T::zero();
+            if rb > T::zero() {
+                s += (x - b.sx) / rb;
+            }
+            if ra > T::zero() {
+                s -= (x - a.sx) / ra;
+            }
             if s.abs() > T::zero() {
                 let nx = x - f / s;
                 if nx.is_finite() {
@@ -291,16 +284,33 @@ pub(crate) fn trim_pair<T: Real>(
         return (true, true);
     }
     let tie = tol * lit::<T>(1e-2);
-    // Cheap rejection: the cone maximum on an interval is at an end.
-    let (n_lo, n_hi) = (new.dist_at(lo), new.dist_at(hi));
-    let (o_lo, o_hi) = (old.dist_at(lo), old.dist_at(hi));
-    let old_can_beat = old.lower_on(lo, hi) < n_lo.max(n_hi) + tie;
-    let new_can_beat = old_pending && new.lower_on(lo, hi) < o_lo.max(o_hi) - tol;
+    let z = T::zero();
+    let (ra_lo, ra_hi) = (
+        dist2([lo, z], [new.sx, new.sy]),
+        dist2([hi, z], [new.sx, new.sy]),
+    );
+    let (rb_lo, rb_hi) = (
+        dist2([lo, z], [old.sx, old.sy]),
+        dist2([hi, z], [old.sx, old.sy]),
+    );
+    // Cheap rejection: the cone maximum on an interval is at an end; the minimum is at the
+    // foot of the source, or at an end.
+    let lower = |w: &Window<T>, r_lo: T, r_hi: T| {
+        if w.sx > lo && w.sx < hi {
+            w.sigma - w.sy
+        } else {
+            w.sigma + r_lo.min(r_hi)
+        }
+    };
+    let (n_max, o_max) = (new.sigma + ra_lo.max(ra_hi), old.sigma + rb_lo.max(rb_hi));
+    let old_can_beat = lower(old, rb_lo, rb_hi) < n_max + tie;
+    let new_can_beat = old_pending && lower(new, ra_lo, ra_hi) < o_max - tol;
     if !old_can_beat && !new_can_beat {
         return (true, true);
     }
     // diff = D_old - D_new at the ends, without cancellation.
-    let (d_lo, d_hi) = (diff_at(new, old, lo), diff_at(new, old, hi));
+    let d_lo = diff_with(new, old, lo, ra_lo, rb_lo);
+    let d_hi = diff_with(new, old, hi, ra_hi, rb_hi);
     // Both distances are 1-Lipschitz, so diff is 2-Lipschitz: if the end values are far
     // enough from 0 compared with the overlap length, diff keeps its sign.
     let reach = (hi - lo + tol) * two::<T>();
@@ -313,7 +323,7 @@ pub(crate) fn trim_pair<T: Real>(
         // The old window is shorter on the whole overlap.
         return (cut_ends(new, lo, hi, &[lo, hi], &[true]), true);
     }
-    let (r, nr) = ties(new, old, lo, hi);
+    let (r, nr) = ties(new, old, lo, hi, ra_lo, rb_lo);
     let mut pts = [lo, hi, hi, hi];
     pts[1..1 + nr].copy_from_slice(&r[..nr]);
     pts[1 + nr] = hi;
@@ -324,13 +334,19 @@ pub(crate) fn trim_pair<T: Real>(
     let mut at = [T::zero(); 4];
     at[0] = d_lo;
     at[m] = d_hi;
-    // Sub-interval i = [p[i], p[i+1]]: who is shorter (at its midpoint, and not clearly
-    // longer at its ends).
+    // Sub-interval i = [p[i], p[i+1]]: who is shorter (inside, and not clearly longer at
+    // its ends). The sign inside is that of an end of the overlap where the difference is
+    // clear (no tie lies between), else that at the midpoint.
     let mut new_bad = [false; 3];
     let mut old_bad = [false; 3];
     for i in 0..m {
-        let xm = (p[i] + p[i + 1]) * half;
-        let dm = diff_at(new, old, xm);
+        let dm = if i == 0 && d_lo.abs() > tol {
+            d_lo
+        } else if i + 1 == m && d_hi.abs() > tol {
+            d_hi
+        } else {
+            diff_at(new, old, (p[i] + p[i + 1]) * half)
+        };
         let (d0, d1) = (at[i], at[i + 1]);
         new_bad[i] = old_can_beat && dm < tie && d0 <= tol && d1 <= tol;
         old_bad[i] = new_can_beat && dm > tol && d0 >= -tol && d1 >= -tol;
@@ -478,13 +494,27 @@ mod tests {
         // Sources on either side of the middle of the edge, equal σ: one tie at x = 0.5.
         let a = w(0.0, 1.0, 0.2, -1.0, 0.0);
         let b = w(0.0, 1.0, 0.8, -1.0, 0.0);
-        let (r, n) = ties(&a, &b, 0.0, 1.0);
+        let (r, n) = ties(
+            &a,
+            &b,
+            0.0,
+            1.0,
+            a.dist_at(0.0) - a.sigma,
+            b.dist_at(0.0) - b.sigma,
+        );
         assert_eq!(n, 1);
         assert!((r[0] - 0.5).abs() < 1e-15);
         // Far away and nearly tied: the root is still a zero of the accurate difference.
         let a = w(0.0, 1.0, -3e4, -0.3, 0.0);
         let b = w(0.0, 1.0, -3e4 + 2.0, -0.31, 2.0 - 1e-9);
-        let (r, n) = ties(&a, &b, 0.0, 1.0);
+        let (r, n) = ties(
+            &a,
+            &b,
+            0.0,
+            1.0,
+            a.dist_at(0.0) - a.sigma,
+            b.dist_at(0.0) - b.sigma,
+        );
         for x in &r[..n] {
             assert!(diff_at(&a, &b, *x).abs() < 1e-13, "{}", diff_at(&a, &b, *x));
         }

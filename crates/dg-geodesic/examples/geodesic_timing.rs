@@ -1,0 +1,73 @@
+//! Timing of one single-source propagation on the benchmark meshes, for
+//! `scripts/geodesic_side_by_side.py` (which runs pygeodesic on the same files in the same
+//! run).
+//!
+//! ```text
+//! cargo run --release -p dg-geodesic --example geodesic_timing -- MESH SOURCE REPEATS [OUT.obj]
+//! ```
+//! `MESH` is an OBJ path, `PATH@loopK` (that OBJ Loop-subdivided `K` times with
+//! `dg_mesh::generators::loop_subdivide`) or `strip:N` (the flat `1 × N` strip of `2N`
+//! right triangles). With `OUT.obj` the mesh is written there first (for the peer run).
+//! Prints one line `key=value ...`: faces, best wall time of the propagation (the solver's
+//! construction is timed apart), windows propagated per face and ns per propagated window.
+
+use std::time::Instant;
+
+use dg_geodesic::{GeodesicOptions, GeodesicSolver, GeodesicSource};
+use dg_mesh::{TriMesh, VertexId};
+
+fn load(spec: &str) -> Result<TriMesh<f64>, Box<dyn std::error::Error>> {
+    if let Some(n) = spec.strip_prefix("strip:") {
+        let n: usize = n.parse()?;
+        return Ok(dg_mesh::generators::planar_grid(n + 1, 2, n as f64, 1.0)?);
+    }
+    let (path, levels) = match spec.split_once("@loop") {
+        Some((p, k)) => (p, k.parse::<usize>()?),
+        None => (spec, 0),
+    };
+    let mut mesh = dg_mesh::io::read_mesh::<f64>(path)?.mesh;
+    for _ in 0..levels {
+        mesh = dg_mesh::generators::loop_subdivide(&mesh)?;
+    }
+    Ok(mesh)
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().collect();
+    if args.len() < 4 {
+        eprintln!("usage: geodesic_timing MESH SOURCE REPEATS [OUT.obj]");
+        std::process::exit(2);
+    }
+    let mesh = load(&args[1])?;
+    if let Some(out) = args.get(4) {
+        let file = std::io::BufWriter::new(std::fs::File::create(out)?);
+        dg_mesh::io::write_obj(file, &mesh, &dg_mesh::io::WriteOptions::new())?;
+    }
+    let source: u32 = args[2].parse()?;
+    let repeats: usize = args[3].parse()?;
+    let t = Instant::now();
+    let solver = GeodesicSolver::new(&mesh);
+    let build = t.elapsed().as_secs_f64();
+    let sources = [GeodesicSource::Vertex(VertexId(source))];
+    let mut best = f64::INFINITY;
+    let mut stats = None;
+    for _ in 0..repeats.max(1) {
+        let t = Instant::now();
+        let field = solver.solve(&sources, &GeodesicOptions::default())?;
+        best = best.min(t.elapsed().as_secs_f64());
+        stats = Some(field.stats());
+    }
+    let s = stats.expect("one run");
+    let nf = mesh.n_faces() as f64;
+    println!(
+        "faces={} build_s={build:.4} solve_s={best:.4} windows_created={} windows_propagated={} \
+         propagated_per_face={:.2} ns_per_window={:.1} peak_windows={}",
+        mesh.n_faces(),
+        s.windows_created,
+        s.windows_propagated,
+        s.windows_propagated as f64 / nf,
+        best * 1e9 / s.windows_propagated.max(1) as f64,
+        s.peak_windows
+    );
+    Ok(())
+}
