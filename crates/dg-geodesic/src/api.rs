@@ -393,53 +393,61 @@ pub(crate) enum Arrival<T> {
 impl<T: Real> KeptWindows<T> {
     /// The distance at a point `q` of `face` (in the frame of half-edge `3 face`) and how it is
     /// reached; half-edge `skip` (if any) is not considered (the edge a path enters by).
+    ///
+    /// The distance is the minimum; the arrival prefers a window when a corner or a point
+    /// source is not shorter by more than the tolerance, so that paths grazing a vertex do
+    /// not bend there.
     pub fn best(&self, dist: &[T], face: usize, q: [T; 2], skip: Option<u32>) -> (T, Arrival<T>) {
         let frames = &self.frames;
-        let mut best = lit::<T>(f64::INFINITY);
-        let mut how = Arrival::None;
+        let inf = lit::<T>(f64::INFINITY);
+        let (mut best_c, mut how_c) = (inf, Arrival::None);
         let corners = frames.face_corners(face);
         for (i, c) in corners.iter().enumerate() {
             let d = dist[frames.faces[face][i] as usize];
             if d.is_finite() {
                 let dd = d + dist2(q, *c);
-                if dd < best {
-                    best = dd;
-                    how = Arrival::Corner(i);
+                if dd < best_c {
+                    best_c = dd;
+                    how_c = Arrival::Corner(i);
                 }
             }
         }
         for p in &self.points {
             if p.face as usize == face {
                 let dd = dist2(q, p.p);
-                if dd < best {
-                    best = dd;
-                    how = Arrival::Point;
+                if dd < best_c {
+                    best_c = dd;
+                    how_c = Arrival::Point;
                 }
             }
         }
+        let (mut best_w, mut how_w) = (inf, Arrival::None);
         let e0 = frames.he[3 * face];
         let (b1, b2) = to_bary(e0.len, e0.cx, e0.cy, q);
         let b = [T::one() - b1 - b2, b1, b2];
+        let rel = rel_tol::<T>();
+        let mut scale = T::zero();
         for i in 0..3u32 {
             let h = 3 * face as u32 + i;
+            let e = frames.he[h as usize];
+            scale = scale.max(e.len);
             if Some(h) == skip {
                 continue;
             }
-            let e = frames.he[h as usize];
             let we = b[((i + 1) % 3) as usize];
             let wo = b[((i + 2) % 3) as usize];
             let qx = we * e.len + wo * e.cx;
             let qy = wo * e.cy;
-            let tol = rel_tol::<T>() * e.len;
             let lo = self.start[h as usize] as usize;
             let hi = self.start[h as usize + 1] as usize;
             for w in &self.windows[lo..hi] {
                 let x = w.crossing(qx, qy);
-                if x >= w.b0 - tol && x <= w.b1 + tol {
+                let reach = w.reach_tol(rel, e.len);
+                if x >= w.b0 - reach && x <= w.b1 + reach {
                     let dd = w.dist_to(qx, qy);
-                    if dd < best {
-                        best = dd;
-                        how = Arrival::Window {
+                    if dd < best_w {
+                        best_w = dd;
+                        how_w = Arrival::Window {
                             he: h,
                             x: x.max(w.b0).min(w.b1),
                         };
@@ -447,7 +455,12 @@ impl<T: Real> KeptWindows<T> {
                 }
             }
         }
-        (best, how)
+        let best = best_c.min(best_w);
+        if how_w == Arrival::None || best_c < best_w - rel * (scale + best_w) {
+            (best, how_c)
+        } else {
+            (best, how_w)
+        }
     }
 }
 

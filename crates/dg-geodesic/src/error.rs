@@ -51,4 +51,11 @@ pub enum GeodesicError {
         "the field was solved without keep_windows; re-solve with GeodesicOptions::with_keep_windows(true)"
     )]
     WindowsNotKept,
+    /// A path was asked for from a point that no source reaches (another component, or
+    /// beyond the distance cap).
+    #[error("no source reaches the point")]
+    Unreachable,
+    /// The tracing of a path did not reach a source (a defect of the solver on this mesh).
+    #[error("the shortest path could not be traced back to a source")]
+    PathNotTraced,
 }

@@ -5,7 +5,9 @@
 //! polyhedral distance up to round-off, not an approximation such as Dijkstra on edges, fast
 //! marching or the heat method — from vertex sources and from points of faces, to every
 //! vertex ([`GeodesicSolver::distances`]) and, with [`GeodesicOptions::with_keep_windows`], to any
-//! point inside a face ([`GeodesicField::distance_at`]).
+//! point inside a face ([`GeodesicField::distance_at`]), with the shortest path from any
+//! surface point back to its source ([`GeodesicField::trace_path`], [`GeodesicPath`]; CSV
+//! and OBJ polylines with [`write_paths_csv`] and [`write_paths_obj`]).
 //!
 //! # Conventions
 //! - Distances are in mesh units; several sources give the minimum over the sources;
@@ -90,6 +92,7 @@ mod api;
 mod engine;
 mod error;
 mod geometry;
+mod path;
 mod window;
 
 pub use api::{
@@ -97,3 +100,4 @@ pub use api::{
     exact_geodesic_distance, exact_geodesic_distance_with,
 };
 pub use error::GeodesicError;
+pub use path::{GeodesicPath, write_paths_csv, write_paths_obj};

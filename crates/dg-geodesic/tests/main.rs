@@ -3,5 +3,6 @@
 mod common;
 mod degenerate;
 mod errors;
+mod paths;
 mod properties;
 mod reference;
