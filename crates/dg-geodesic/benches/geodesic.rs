@@ -1,18 +1,27 @@
 //! Exact geodesic distance benchmarks: single source to every vertex.
 //!
-//! `geodesic/icosphere/<V>` on generated unit icospheres (levels 7 and 8: 163842 and 655362
-//! vertices; level 8 takes minutes per solve and only runs with `DG_BENCH_LARGE=1`) and `geodesic/bunny_70k/35342` on the
-//! Stanford bunny of the test data (source: vertex 4870, the top of the head). Solver construction (`geodesic_build/...`) is timed separately.
+//! - `geodesic/bunny_70k/70680` on the Stanford bunny of the test data (source: vertex 4870,
+//!   the top of the head), and `geodesic/bunny_280k/282720`, the same mesh Loop-subdivided
+//!   once (`dg_mesh::generators::loop_subdivide`, which keeps the vertex ids);
+//! - `geodesic/strip_1x10000/20000`, the flat 1 × 10000 strip (source: a corner), where
+//!   precision far from the source used to blow the window count up;
+//! - with `DG_BENCH_LARGE=1`, `geodesic/bunny_1m/1130880` (Loop-subdivided twice) and the
+//!   icosphere of level 7 (327,680 faces): seconds per solve.
+//!
+//! Solver construction (`geodesic_build/...`) and solves keeping the windows for paths
+//! (`geodesic_keep/...`, bunny_70k only) are timed separately. For windows per face and
+//! ns per window, and the side-by-side comparison with pygeodesic, see
+//! `examples/geodesic_timing.rs` and `scripts/geodesic_side_by_side.py`.
 
 use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use dg_geodesic::{GeodesicSolver, GeodesicSource};
+use dg_geodesic::{GeodesicOptions, GeodesicSolver, GeodesicSource};
 use dg_mesh::{TriMesh, VertexId};
 
-fn bench_mesh(c: &mut Criterion, name: &str, mesh: &TriMesh<f64>, source: u32, samples: usize) {
-    let id = format!("{name}/{}", mesh.n_vertices());
+fn bench_mesh(c: &mut Criterion, name: &str, mesh: &TriMesh<f64>, source: u32, keep: bool) {
+    let id = format!("{name}/{}", mesh.n_faces());
     let mut build = c.benchmark_group("geodesic_build");
     build.sample_size(10);
     build.bench_function(&id, |b| {
@@ -22,32 +31,44 @@ fn bench_mesh(c: &mut Criterion, name: &str, mesh: &TriMesh<f64>, source: u32, s
     let solver = GeodesicSolver::new(mesh);
     let sources = [GeodesicSource::Vertex(VertexId(source))];
     let mut group = c.benchmark_group("geodesic");
-    group.sample_size(samples);
+    group.sample_size(10);
     group.warm_up_time(Duration::from_millis(100));
     group.measurement_time(Duration::from_secs(1));
     group.bench_function(&id, |b| {
         b.iter(|| black_box(solver.distances(black_box(&sources)).expect("solve")))
     });
     group.finish();
+    if keep {
+        let options = GeodesicOptions::default().with_keep_windows(true);
+        let mut group = c.benchmark_group("geodesic_keep");
+        group.sample_size(10);
+        group.bench_function(&id, |b| {
+            b.iter(|| black_box(solver.solve(black_box(&sources), &options).expect("solve")))
+        });
+        group.finish();
+    }
 }
 
 fn geodesic(c: &mut Criterion) {
     let bunny = dg_mesh::io::read_mesh::<f64>(dg_testdata::path("meshes/bunny_70k.obj"))
         .expect("bunny_70k reads")
         .mesh;
-    bench_mesh(c, "bunny_70k", &bunny, 4870, 10);
-    let large = std::env::var_os("DG_BENCH_LARGE").is_some();
-    for level in [7, 8] {
-        if level == 8 && !large {
-            println!(
-                "skipping geodesic/icosphere/655362 (about 250 M windows, minutes per solve): \
-                 set DG_BENCH_LARGE=1 to run it"
-            );
-            continue;
-        }
-        let mesh = dg_mesh::generators::icosphere::<f64>(level, 1.0).expect("icosphere");
-        bench_mesh(c, "icosphere", &mesh, 0, 10);
+    bench_mesh(c, "bunny_70k", &bunny, 4870, true);
+    let strip = dg_mesh::generators::planar_grid::<f64>(10001, 2, 10000.0, 1.0).expect("strip");
+    bench_mesh(c, "strip_1x10000", &strip, 0, false);
+    let bunny_280k = dg_mesh::generators::loop_subdivide(&bunny).expect("subdivide");
+    bench_mesh(c, "bunny_280k", &bunny_280k, 4870, false);
+    if std::env::var_os("DG_BENCH_LARGE").is_none() {
+        println!(
+            "skipping geodesic/bunny_1m and geodesic/icosphere (seconds per solve): set \
+             DG_BENCH_LARGE=1 to run them"
+        );
+        return;
     }
+    let bunny_1m = dg_mesh::generators::loop_subdivide(&bunny_280k).expect("subdivide");
+    bench_mesh(c, "bunny_1m", &bunny_1m, 4870, false);
+    let sphere = dg_mesh::generators::icosphere::<f64>(7, 1.0).expect("icosphere");
+    bench_mesh(c, "icosphere", &sphere, 0, false);
 }
 
 criterion_group!(benches, geodesic);
