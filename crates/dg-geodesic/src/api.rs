@@ -1,6 +1,8 @@
 //! The public API: sources, options, the solver and the solved field.
 
-use dg_core::{Real, Vector3, lit, to_f64};
+use std::sync::Arc;
+
+use dg_core::{Parallelism, Real, Vector3, lit, to_f64};
 use dg_mesh::{IntrinsicGeometry, SurfacePoint, TriMesh, VertexId};
 
 use crate::engine::{FacePoint, Run};
@@ -119,7 +121,7 @@ pub struct GeodesicStats {
 /// ```
 #[derive(Clone, Debug)]
 pub struct GeodesicSolver<T> {
-    pub(crate) frames: Frames<T>,
+    pub(crate) frames: Arc<Frames<T>>,
 }
 
 /// The solved distance field of one query.
@@ -133,7 +135,7 @@ pub struct GeodesicField<T> {
 /// The propagated windows of a field, by half-edge.
 #[derive(Clone, Debug)]
 pub(crate) struct KeptWindows<T> {
-    pub frames: Frames<T>,
+    pub frames: Arc<Frames<T>>,
     /// CSR offsets by half-edge.
     pub start: Vec<u32>,
     pub windows: Vec<Window<T>>,
@@ -142,16 +144,22 @@ pub(crate) struct KeptWindows<T> {
 }
 
 impl<T: Real> GeodesicSolver<T> {
-    /// Builds the solver for a validated mesh.
+    /// Builds the solver for a validated mesh (the intrinsic geometry in parallel).
     pub fn new(mesh: &TriMesh<T>) -> Self {
-        Self::from_intrinsic(mesh, &IntrinsicGeometry::new(mesh))
+        Self::new_with(mesh, Parallelism::default())
+    }
+
+    /// [`new`](Self::new) with a choice of [`Parallelism`] for the intrinsic geometry (the
+    /// result is the same).
+    pub fn new_with(mesh: &TriMesh<T>, parallelism: Parallelism) -> Self {
+        Self::from_intrinsic(mesh, &IntrinsicGeometry::new_with(mesh, parallelism))
     }
 
     /// Builds the solver on given intrinsic geometry of `mesh`'s connectivity (only its
     /// faces and topology are read from `mesh`; lengths and angles come from `geometry`).
     pub fn from_intrinsic(mesh: &TriMesh<T>, geometry: &IntrinsicGeometry<T>) -> Self {
         Self {
-            frames: Frames::new(mesh.faces(), mesh.topology(), geometry),
+            frames: Arc::new(Frames::new(mesh.faces(), mesh.topology(), geometry)),
         }
     }
 
@@ -246,27 +254,25 @@ impl<T: Real> GeodesicSolver<T> {
             }
         }
         let out = Run::new(&self.frames, options).execute(&vertex_sources, &point_sources);
+        let kept = out.kept;
+        let points = out.points;
         let windows = options.keep_windows.then(|| {
+            // By half-edge, in order of propagation within each (a stable sort).
+            let mut windows = kept;
+            windows.sort_by_key(|w| w.he);
             let nh = self.frames.he.len();
             let mut start = vec![0u32; nh + 1];
-            for w in &out.kept {
+            for w in &windows {
                 start[w.he as usize + 1] += 1;
             }
             for i in 0..nh {
                 start[i + 1] += start[i];
             }
-            let mut fill = start.clone();
-            let mut sorted = out.kept.clone();
-            for w in &out.kept {
-                let k = &mut fill[w.he as usize];
-                sorted[*k as usize] = *w;
-                *k += 1;
-            }
             KeptWindows {
-                frames: self.frames.clone(),
+                frames: Arc::clone(&self.frames),
                 start,
-                windows: sorted,
-                points: out.points.clone(),
+                windows,
+                points,
                 max_distance: options.max_distance,
             }
         });
@@ -301,8 +307,25 @@ impl<T: Real> GeodesicSolver<T> {
         queries: &[Vec<GeodesicSource<T>>],
         options: &GeodesicOptions<T>,
     ) -> Vec<Result<GeodesicField<T>, GeodesicError>> {
+        self.solve_many_with(queries, options, Parallelism::default())
+    }
+
+    /// [`solve_many`](Self::solve_many) with a choice of [`Parallelism`] (one query per
+    /// task; the results are the same).
+    ///
+    /// # Errors
+    /// Per query, as [`GeodesicSolver::solve`].
+    pub fn solve_many_with(
+        &self,
+        queries: &[Vec<GeodesicSource<T>>],
+        options: &GeodesicOptions<T>,
+        parallelism: Parallelism,
+    ) -> Vec<Result<GeodesicField<T>, GeodesicError>> {
         use rayon::prelude::*;
-        queries.par_iter().map(|q| self.solve(q, options)).collect()
+        match parallelism {
+            Parallelism::Sequential => queries.iter().map(|q| self.solve(q, options)).collect(),
+            Parallelism::Rayon => queries.par_iter().map(|q| self.solve(q, options)).collect(),
+        }
     }
 }
 

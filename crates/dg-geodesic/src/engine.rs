@@ -492,12 +492,28 @@ impl<'a, T: Real> Run<'a, T> {
             lo = lo.max(z);
         }
         let sides = [
-            (Side::Start, Frames::<T>::prev(h), w.b0, hi, e.start, e.opp),
-            (Side::End, Frames::<T>::next(h), lo, w.b1, e.opp, e.end),
+            (
+                Side::Start,
+                Frames::<T>::prev(h),
+                e.dir_prev,
+                w.b0,
+                hi,
+                e.start,
+                e.opp,
+            ),
+            (
+                Side::End,
+                Frames::<T>::next(h),
+                e.dir_next,
+                lo,
+                w.b1,
+                e.opp,
+                e.end,
+            ),
         ];
-        for (side, exit, lo, hi, p, q) in sides {
+        for (side, exit, dir, lo, hi, p, q) in sides {
             let out = conn.he[exit as usize];
-            if let Some([b0, b1, sx, sy]) = child(w, face, side, out.len, xc, lo, hi) {
+            if let Some([b0, b1, sx, sy]) = child(w, face, side, out.len, dir, xc, lo, hi) {
                 let c = Window::new(out.twin, b0, b1, sx, sy, w.sigma);
                 self.finish_child(c, p, q, out.len);
             }

@@ -25,6 +25,12 @@ pub(crate) struct HalfEdge<T> {
     pub cx: T,
     /// Opposite corner y in the frame (`>= 0`).
     pub cy: T,
+    /// Unit direction of the previous half-edge reversed (start -> opposite corner),
+    /// `(cx, cy) / |(cx, cy)|` (zero for a zero-length edge).
+    pub dir_prev: [T; 2],
+    /// Unit direction of the next half-edge in the mirrored frame (end -> opposite corner,
+    /// `x -> L - x`), `(L - cx, cy) / |(L - cx, cy)|` (zero for a zero-length edge).
+    pub dir_next: [T; 2],
     /// Twin half-edge or [`NONE`].
     pub twin: u32,
     /// Start vertex.
@@ -90,10 +96,20 @@ impl<T: Real> Frames<T> {
                 let f = faces[h / 3];
                 let k = h % 3;
                 let c = geometry.opposite_corner(id);
+                let (len, cy) = (geometry.length(id), c.y.max(T::zero()));
+                let unit = |x: T, l: T| {
+                    if l > T::zero() {
+                        [x / l, cy / l]
+                    } else {
+                        [T::zero(); 2]
+                    }
+                };
                 HalfEdge {
-                    len: geometry.length(id),
+                    len,
                     cx: c.x,
-                    cy: c.y.max(T::zero()),
+                    cy,
+                    dir_prev: unit(c.x, geometry.length(id.prev())),
+                    dir_next: unit(len - c.x, geometry.length(id.next())),
                     twin: topology.twin(id).map_or(NONE, |t| t.0),
                     start: f[k],
                     end: f[(k + 1) % 3],

@@ -411,8 +411,10 @@ pub(crate) enum Side {
 }
 
 /// The child of `w` for the rays entering at `u ∈ [lo, hi]` and leaving through the edge of
-/// `side`, whose length is `lout`, in the frame of that edge's twin (the next face's
-/// half-edge): `(b0, b1, sx, sy)`. `xc` is where the ray to the opposite corner enters;
+/// `side`, whose length is `lout` and whose unit direction away from the window's edge is
+/// `dir` (`(cx, cy) / lout` on the `Start` side, `(L - cx, cy) / lout` on the `End` side,
+/// stored per half-edge), in the frame of that edge's twin (the next face's half-edge):
+/// `(b0, b1, sx, sy)`. `xc` is where the ray to the opposite corner enters;
 /// the rays on the `Start` side are those with `u <= xc`.
 ///
 /// The `End` side is the `Start` side of the mirrored frame `x -> L - x`: one routine for
@@ -423,6 +425,7 @@ pub(crate) fn child<T: Real>(
     face: Face<T>,
     side: Side,
     lout: T,
+    dir: [T; 2],
     xc: T,
     lo: T,
     hi: T,
@@ -451,7 +454,7 @@ pub(crate) fn child<T: Real>(
         T::one()
     };
     let (t0, t1) = (exit(lo), exit(hi));
-    let (dx, dy) = (cx / lout, cy / lout);
+    let [dx, dy] = dir;
     let nsx = sx * dx + sy * dy;
     let nsy = (dx * sy - dy * sx).min(T::zero());
     Some(match side {
@@ -561,8 +564,9 @@ mod tests {
         let src = w(0.0, 2.0, 1.0, -1.0, 0.5);
         let xc = src.crossing(1.0, 1.0);
         assert!((xc - 1.0).abs() < 1e-15);
-        let s = child(&src, face, Side::Start, lout, xc, 0.0, xc).unwrap();
-        let e = child(&src, face, Side::End, lout, xc, xc, 2.0).unwrap();
+        let dir = [1.0 / lout, 1.0 / lout];
+        let s = child(&src, face, Side::Start, lout, dir, xc, 0.0, xc).unwrap();
+        let e = child(&src, face, Side::End, lout, dir, xc, xc, 2.0).unwrap();
         assert!((s[0] - (lout - e[1])).abs() < 1e-14);
         assert!((s[1] - (lout - e[0])).abs() < 1e-14);
         assert!((s[2] - (lout - e[2])).abs() < 1e-14 && (s[3] - e[3]).abs() < 1e-14);

@@ -295,9 +295,16 @@ macro_rules! property_tests {
                     .collect();
                 let options = GeodesicOptions::default();
                 let par = solver.solve_many(&queries, &options);
-                for (q, r) in queries.iter().zip(&par) {
+                let seq_all =
+                    solver.solve_many_with(&queries, &options, dg_core::Parallelism::Sequential);
+                // A solver built sequentially is the same solver.
+                let solver_seq = GeodesicSolver::new_with(&mesh, dg_core::Parallelism::Sequential);
+                for ((q, r), s) in queries.iter().zip(&par).zip(&seq_all) {
                     let seq = solver.solve(q, &options).unwrap();
                     assert_eq!(r.as_ref().unwrap().distances(), seq.distances());
+                    assert_eq!(s.as_ref().unwrap().distances(), seq.distances());
+                    let other = solver_seq.solve(q, &options).unwrap();
+                    assert_eq!(other.distances(), seq.distances());
                 }
             }
 
