@@ -311,15 +311,21 @@ pub(crate) fn trim_pair<T: Real>(
     // diff = D_old - D_new at the ends, without cancellation.
     let d_lo = diff_with(new, old, lo, ra_lo, rb_lo);
     let d_hi = diff_with(new, old, hi, ra_hi, rb_hi);
-    // Both distances are 1-Lipschitz, so diff is 2-Lipschitz: if the end values are far
-    // enough from 0 compared with the overlap length, diff keeps its sign.
-    let reach = (hi - lo + tol) * two::<T>();
-    if d_lo + d_hi > reach && d_lo > tol && d_hi > tol {
+    // diff' = cos_old - cos_new, where cos = (x - sx) / r is increasing in x for both, so
+    // diff' lies in [s_min, s_max] from the end values. If diff is monotone, or its ends are
+    // far enough from 0 for that Lipschitz bound, it keeps the sign of its ends.
+    let cos = |x: T, sx: T, r: T| if r > z { (x - sx) / r } else { z };
+    let s_min = cos(lo, old.sx, rb_lo) - cos(hi, new.sx, ra_hi);
+    let s_max = cos(hi, old.sx, rb_hi) - cos(lo, new.sx, ra_lo);
+    let monotone = s_min > z || s_max < z;
+    let reach = (hi - lo) * s_min.abs().max(s_max.abs()) + tol * two::<T>();
+    let definite = monotone || (d_lo + d_hi).abs() > reach;
+    if definite && d_lo > tol && d_hi > tol {
         // The new window is shorter on the whole overlap.
         let alive = !old_pending || cut_ends(old, lo, hi, &[lo, hi], &[true]);
         return (true, alive);
     }
-    if d_lo + d_hi < -reach && d_lo < -tol && d_hi < -tol {
+    if definite && d_lo < -tol && d_hi < -tol {
         // The old window is shorter on the whole overlap.
         return (cut_ends(new, lo, hi, &[lo, hi], &[true]), true);
     }
@@ -536,6 +542,20 @@ mod tests {
         let mut d = c;
         let (nc, nd) = trim_pair(&mut c, &mut d, true, 1e-10);
         assert!(!nc && nd);
+    }
+
+    #[test]
+    fn a_dominated_overlap_is_cut_from_the_longer_window() {
+        // The same source position, the old one 1 longer: the old window loses the overlap.
+        let mut a = w(0.0, 1.0, 0.5, -1.0, 0.0);
+        let mut b = w(0.5, 1.5, 0.5, -1.0, 1.0);
+        assert_eq!(trim_pair(&mut a, &mut b, true, 1e-10), (true, true));
+        assert_eq!((a.b0, a.b1), (0.0, 1.0));
+        assert_eq!((b.b0, b.b1), (1.0, 1.5));
+        // Reversed roles: the new window is cut, and dies when it lies inside the overlap.
+        let mut c = w(0.6, 0.9, 0.5, -1.0, 1.0);
+        let mut d = w(0.0, 1.0, 0.5, -1.0, 0.0);
+        assert_eq!(trim_pair(&mut c, &mut d, true, 1e-10), (false, true));
     }
 
     #[test]
