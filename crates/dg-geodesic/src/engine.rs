@@ -335,6 +335,12 @@ impl<'a, T: Real> Run<'a, T> {
             let d = w.dist_at(l);
             self.update_vertex(e.end, d);
         }
+        if e.tiny {
+            // A degenerate edge: the rays through it (at most `√ε L` wide) are replaced by
+            // the pseudo-sources of its endpoints.
+            self.stats.windows_pruned += 1;
+            return;
+        }
         if !trim_by_endpoints(
             &mut w,
             l,
@@ -513,6 +519,10 @@ impl<'a, T: Real> Run<'a, T> {
         ];
         for (side, exit, dir, lo, hi, p, q) in sides {
             let out = conn.he[exit as usize];
+            if out.tiny {
+                // Through a degenerate edge: its endpoints' pseudo-sources stand in.
+                continue;
+            }
             if let Some([b0, b1, sx, sy]) = child(w, face, side, out.len, dir, xc, lo, hi) {
                 let c = Window::new(out.twin, b0, b1, sx, sy, w.sigma);
                 self.finish_child(c, p, q, out.len);

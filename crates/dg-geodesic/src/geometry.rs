@@ -25,12 +25,15 @@ pub(crate) struct HalfEdge<T> {
     pub cx: T,
     /// Opposite corner y in the frame (`>= 0`).
     pub cy: T,
-    /// Unit direction of the previous half-edge reversed (start -> opposite corner),
-    /// `(cx, cy) / |(cx, cy)|` (zero for a zero-length edge).
+    /// Unit direction from the start to the opposite corner, `(cx, cy) / |(cx, cy)|` (zero
+    /// for a zero-length edge).
     pub dir_prev: [T; 2],
-    /// Unit direction of the next half-edge in the mirrored frame (end -> opposite corner,
-    /// `x -> L - x`), `(L - cx, cy) / |(L - cx, cy)|` (zero for a zero-length edge).
+    /// Unit direction from the end to the opposite corner in the mirrored frame
+    /// (`x -> L - x`), `(L - cx, cy) / |(L - cx, cy)|` (zero for a zero-length edge).
     pub dir_next: [T; 2],
+    /// Shorter than `√ε` times the longest side of its face: no window waits on it (its
+    /// frame's angles are noise at that scale; its endpoints emit pseudo-sources instead).
+    pub tiny: bool,
     /// Twin half-edge or [`NONE`].
     pub twin: u32,
     /// Start vertex.
@@ -97,9 +100,14 @@ impl<T: Real> Frames<T> {
                 let k = h % 3;
                 let c = geometry.opposite_corner(id);
                 let (len, cy) = (geometry.length(id), c.y.max(T::zero()));
-                let unit = |x: T, l: T| {
-                    if l > T::zero() {
-                        [x / l, cy / l]
+                // Unit vectors normalised by their own length, so that the unfoldings
+                // are rotations even when rounded lengths violate the triangle inequality
+                // (needles in f32): normalising by the neighbour's stored length would
+                // scale the source images.
+                let unit = |x: T| {
+                    let n = (x * x + cy * cy).sqrt();
+                    if n > T::zero() {
+                        [x / n, cy / n]
                     } else {
                         [T::zero(); 2]
                     }
@@ -108,8 +116,9 @@ impl<T: Real> Frames<T> {
                     len,
                     cx: c.x,
                     cy,
-                    dir_prev: unit(c.x, geometry.length(id.prev())),
-                    dir_next: unit(len - c.x, geometry.length(id.next())),
+                    dir_prev: unit(c.x),
+                    dir_next: unit(len - c.x),
+                    tiny: is_degenerate_edge(geometry, id),
                     twin: topology.twin(id).map_or(NONE, |t| t.0),
                     start: f[k],
                     end: f[(k + 1) % 3],

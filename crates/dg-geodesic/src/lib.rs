@@ -12,16 +12,23 @@
 //! # Conventions
 //! - Distances are in mesh units; several sources give the minimum over the sources;
 //!   vertices no source reaches (other components) get `+∞`; with
-//!   [`GeodesicOptions::max_distance`] vertices beyond the cap get `+∞` and all others their
+//!   [`GeodesicOptions::with_max_distance`] vertices beyond the cap get `+∞` and all others their
 //!   exact distance.
 //! - Only edge lengths and connectivity are used (the algorithm is intrinsic), read from
 //!   dg-mesh's [`dg_mesh::IntrinsicGeometry`] and [`dg_mesh::Topology`]:
-//!   [`GeodesicSolver::new`] takes a validated [`dg_mesh::TriMesh`],
+//!   [`GeodesicSolver::new`] (or [`GeodesicSolver::new_with`] and a
+//!   [`dg_core::Parallelism`]) takes a validated [`dg_mesh::TriMesh`],
 //!   [`GeodesicSolver::from_intrinsic`] a mesh's connectivity with given lengths and angles,
 //!   [`GeodesicSolver::try_from_arrays`] raw positions and counter-clockwise triangles.
 //! - Generic over [`dg_core::Real`] (`f32` and `f64`); tolerances are relative to edge
-//!   lengths (`0.01 √ε · L`). Degenerate (zero-area, needle, very obtuse) triangles are
-//!   handled: no NaN, no panic.
+//!   lengths (`τ L`, `τ = 0.01 √ε`), and "a ray reaches this vertex" also to the size of the
+//!   unfolded source image (`τ (L + |s|)`: the rounding of an unfolding grows with its
+//!   distance). Differences of two windows' distances are formed without cancellation.
+//! - Degenerate geometry propagates: coincident and nearly coincident vertices, 1e-8 edges,
+//!   needles, slivers and zero-area faces give finite distances equal to those of the cleaned
+//!   mesh (vertices at the ends of edges shorter than `√ε` times their face emit
+//!   pseudo-sources, as their corner angles say nothing), and a flat 1 × 10000 strip matches
+//!   the Euclidean distance; no NaN, no panic.
 //!
 //! # Algorithm
 //! Mitchell–Mount–Papadimitriou *windows* (Surazhsky et al. 2005): a window on an edge is an
@@ -36,8 +43,11 @@
 //! - *endpoint walk*: `d(P) + |P x| < σ + |x − s|` for an endpoint `P` of the window's edge;
 //!   as `σ + |x − s| − |P x|` is monotone along the edge, the beaten part is an end interval
 //!   whose boundary solves a linear equation, so windows are trimmed or dropped exactly;
-//! - *pairwise checks* of overlapping windows waiting on the same edge: the two distance
-//!   functions meet at the roots of a quadratic; beaten end pieces are cut from both;
+//! - *pairwise checks* of overlapping windows waiting on the same edge, in one sweep over
+//!   the half-edge's windows sorted by start when it is propagated (`O(k log k)`): the
+//!   sign of the difference is settled from slope bounds where it can be, else the two
+//!   distance functions meet at the roots of a quadratic (factored coefficients, Newton
+//!   polishing far from the sources); beaten end pieces are cut from both;
 //! - *one angle, two sides*: a window that is not the best one at `c` through the same edge
 //!   keeps only the rays on its own side of the best ray `z → c`; rays crossing it are beaten
 //!   at the crossing point (triangle inequality);

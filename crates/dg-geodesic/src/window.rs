@@ -436,7 +436,7 @@ pub(crate) fn child<T: Real>(
     lo: T,
     hi: T,
 ) -> Option<[T; 4]> {
-    if lo > hi || lout <= T::zero() {
+    if lo > hi || lout <= T::zero() || (dir[0] == T::zero() && dir[1] == T::zero()) {
         return None;
     }
     let l = face.l;

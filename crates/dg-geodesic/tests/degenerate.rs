@@ -4,7 +4,7 @@
 //! flat strips must match the closed form to 1e-12 × diagonal.
 
 use crate::common::*;
-use dg_core::Vector3;
+use dg_core::{Real, Vector3, lit};
 use dg_geodesic::{GeodesicOptions, GeodesicSolver, GeodesicSource};
 use dg_mesh::generators::{Jitter, planar_grid, planar_grid_with, torus_with};
 use dg_mesh::{SurfacePoint, TriMesh, VertexId};
@@ -52,11 +52,18 @@ fn split_edge(m: &mut Mesh, a: u32, b: u32, t: f64, offset: Vector3<f64>, flip: 
     new
 }
 
-fn solve(m: &Mesh, source: u32) -> Vec<f64> {
-    let solver = GeodesicSolver::try_from_arrays(&m.0, &m.1).expect("valid mesh");
-    solver
-        .distances(&[GeodesicSource::Vertex(VertexId(source))])
-        .expect("solve")
+/// Distances on the mesh in scalar type `T` (the positions rounded to `T`).
+fn solve_as<T: Real>(m: &Mesh, source: u32) -> Vec<f64> {
+    let p: Vec<Vector3<T>> =
+        m.0.iter()
+            .map(|q| Vector3::new(lit::<T>(q.x), lit(q.y), lit(q.z)))
+            .collect();
+    let solver = GeodesicSolver::try_from_arrays(&p, &m.1).expect("valid mesh");
+    as_f64(
+        &solver
+            .distances(&[GeodesicSource::Vertex(VertexId(source))])
+            .expect("solve"),
+    )
 }
 
 /// The distance on the clean mesh at a point of it (a vertex or a point of a face).
@@ -105,20 +112,34 @@ fn check_against_clean(clean: &TriMesh<f64>, split: &Mesh, source: u32, what: &s
             &GeodesicOptions::default().with_keep_windows(true),
         )
         .expect("solve");
-    let d = solve(split, source);
     let n_clean = clean.n_vertices();
-    let mut worst = 0.0f64;
-    for (v, dv) in d.iter().enumerate() {
-        assert!(dv.is_finite(), "{what}: vertex {v} unreachable");
-        let expected = if v < n_clean {
-            field.distances()[v]
-        } else {
-            clean_distance_at(clean, &field, split.0[v])
-        };
-        worst = worst.max((dv - expected).abs());
+    let expected: Vec<f64> = (0..split.0.len())
+        .map(|v| {
+            if v < n_clean {
+                field.distances()[v]
+            } else {
+                clean_distance_at(clean, &field, split.0[v])
+            }
+        })
+        .collect();
+    // f64 within 1e-6 x diagonal; f32 (whose rounding merges the nearly coincident
+    // vertices) within its round-off level.
+    for (d, tol, t) in [
+        (solve_as::<f64>(split, source), 1e-6 * diag, "f64"),
+        (
+            solve_as::<f32>(split, source),
+            tol::exact::<f32>(diag),
+            "f32",
+        ),
+    ] {
+        let mut worst = 0.0f64;
+        for (v, dv) in d.iter().enumerate() {
+            assert!(dv.is_finite(), "{what} ({t}): vertex {v} unreachable");
+            worst = worst.max((dv - expected[v]).abs());
+        }
+        println!("{what} ({t}): max deviation from the clean mesh {worst:.3e} (diag {diag:.3})");
+        assert!(worst <= tol, "{what} ({t}): {worst:e}");
     }
-    println!("{what}: max deviation from the clean mesh {worst:.3e} (diag {diag:.3})");
-    assert!(worst <= 1e-6 * diag, "{what}: {worst:e}");
 }
 
 fn test_meshes() -> Vec<(&'static str, TriMesh<f64>)> {
