@@ -152,6 +152,26 @@ fn paths_on_curved_meshes_are_geodesics() {
 }
 
 #[test]
+fn paths_on_the_bunny_are_geodesics() {
+    let (p, f) = read_test_mesh("bunny_70k");
+    let mesh = mesh_as::<f64>(&p, &f);
+    let fd = field(&mesh, &[GeodesicSource::Vertex(VertexId(4870))]);
+    for q in face_points(&mesh, 25, 17) {
+        let path = fd.trace_path(&q).expect("path");
+        check_geodesic(
+            &mesh,
+            &path,
+            fd.distance_at(&q).expect("distance"),
+            "bunny_70k",
+        );
+    }
+    for v in (0..mesh.n_vertices() as u32).step_by(1409) {
+        let path = fd.trace_path_from_vertex(VertexId(v)).expect("path");
+        check_geodesic(&mesh, &path, fd.distances()[v as usize], "bunny_70k");
+    }
+}
+
+#[test]
 fn path_errors_and_writers() {
     let mesh = plane();
     let solver = GeodesicSolver::new(&mesh);
