@@ -420,14 +420,30 @@ impl<T: Real> KeptWindows<T> {
     /// The distance is the minimum; the arrival prefers a window when a corner or a point
     /// source is not shorter by more than the tolerance, so that paths grazing a vertex do
     /// not bend there.
-    pub fn best(&self, dist: &[T], face: usize, q: [T; 2], skip: Option<u32>) -> (T, Arrival<T>) {
+    /// Corners in `visited` are not arrivals (a path does not come back to a vertex).
+    pub fn best(
+        &self,
+        dist: &[T],
+        face: usize,
+        b: [T; 3],
+        skip: Option<u32>,
+        visited: &[u32],
+    ) -> (T, Arrival<T>) {
         let frames = &self.frames;
         let inf = lit::<T>(f64::INFINITY);
         let (mut best_c, mut how_c) = (inf, Arrival::None);
+        // Corners and point sources in the frame of half-edge 3 face (consistent even when
+        // that edge has no length); windows in the frames of their own half-edges, with the
+        // point placed from its weights (never converted back: a degenerate frame would
+        // lose them).
         let corners = frames.face_corners(face);
+        let q = [
+            b[1] * corners[1][0] + b[2] * corners[2][0],
+            b[2] * corners[2][1],
+        ];
         for (i, c) in corners.iter().enumerate() {
             let d = dist[frames.faces[face][i] as usize];
-            if d.is_finite() {
+            if d.is_finite() && !visited.contains(&frames.faces[face][i]) {
                 let dd = d + dist2(q, *c);
                 if dd < best_c {
                     best_c = dd;
@@ -445,9 +461,6 @@ impl<T: Real> KeptWindows<T> {
             }
         }
         let (mut best_w, mut how_w) = (inf, Arrival::None);
-        let e0 = frames.he[3 * face];
-        let (b1, b2) = to_bary(e0.len, e0.cx, e0.cy, q);
-        let b = [T::one() - b1 - b2, b1, b2];
         let rel = rel_tol::<T>();
         let mut scale = T::zero();
         for i in 0..3u32 {
@@ -487,20 +500,6 @@ impl<T: Real> KeptWindows<T> {
     }
 }
 
-/// Barycentric weights `(b1, b2)` of `q` in the frame `(0,0), (l,0), (cx,cy)` (zero-area
-/// faces: the nearest point of the longest side).
-pub(crate) fn to_bary<T: Real>(l: T, cx: T, cy: T, q: [T; 2]) -> (T, T) {
-    if cy > T::zero() && l > T::zero() {
-        let b2 = q[1] / cy;
-        let b1 = (q[0] - b2 * cx) / l;
-        (b1, b2)
-    } else if l > T::zero() {
-        ((q[0] / l).max(T::zero()).min(T::one()), T::zero())
-    } else {
-        (T::zero(), T::zero())
-    }
-}
-
 impl<T: Real> GeodesicField<T> {
     /// Distance of every vertex (`+∞`: unreachable or beyond `max_distance`).
     pub fn distances(&self) -> &[T] {
@@ -529,9 +528,7 @@ impl<T: Real> GeodesicField<T> {
         let kept = self.windows.as_ref().ok_or(GeodesicError::WindowsNotKept)?;
         let face = point.face.index();
         let b = validate_bary(&kept.frames, face, point.bary)?;
-        let c = kept.frames.face_corners(face);
-        let q = [b[1] * c[1][0] + b[2] * c[2][0], b[2] * c[2][1]];
-        let (mut best, _) = kept.best(&self.distances, face, q, None);
+        let (mut best, _) = kept.best(&self.distances, face, b, None, &[]);
         if let Some(m) = kept.max_distance
             && best > m
         {

@@ -70,6 +70,8 @@ fn key_of<T: Real>(d: T) -> u64 {
 pub(crate) struct FacePoint<T> {
     pub face: u32,
     pub p: [T; 2],
+    /// Its weights in the face.
+    pub bary: [T; 3],
 }
 
 /// The outcome of one propagation.
@@ -274,7 +276,7 @@ impl<'a, T: Real> Run<'a, T> {
             bary[1] * corners[1][0] + bary[2] * corners[2][0],
             bary[2] * corners[2][1],
         ];
-        self.points.push(FacePoint { face, p });
+        self.points.push(FacePoint { face, p, bary });
         for (i, c) in corners.iter().enumerate() {
             let v = conn.faces[face as usize][i];
             self.update_vertex(v, dist2(p, *c));

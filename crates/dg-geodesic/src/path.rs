@@ -6,7 +6,7 @@ use std::io::Write;
 use dg_core::{Real, Vector3, lit, to_f64};
 use dg_mesh::{FaceId, SurfacePoint, TriMesh, VertexId};
 
-use crate::api::{Arrival, GeodesicField, KeptWindows, to_bary, validate_bary};
+use crate::api::{Arrival, GeodesicField, KeptWindows, validate_bary};
 use crate::error::GeodesicError;
 use crate::geometry::{Frames, NONE};
 
@@ -59,19 +59,14 @@ impl<T: Real> GeodesicPath<T> {
 
 /// Where the tracing stands.
 enum At<T> {
-    /// A point `q` of `face` (frame of half-edge `3 face`), entered through half-edge `skip`.
+    /// The point of `face` with weights `bary`, entered through half-edge `skip`.
     Face {
         face: usize,
-        q: [T; 2],
+        bary: [T; 3],
         skip: Option<u32>,
     },
     /// A vertex.
     Vertex(u32),
-}
-
-fn frame_point<T: Real>(frames: &Frames<T>, face: usize, bary: [T; 3]) -> [T; 2] {
-    let c = frames.face_corners(face);
-    [bary[1] * c[1][0] + bary[2] * c[2][0], bary[2] * c[2][1]]
 }
 
 /// The point at parameter `x` from the start of half-edge `h`, as weights of its face.
@@ -104,7 +99,13 @@ impl<T: Real> KeptWindows<T> {
     /// its faces, from a neighbour along an edge, or from a point source in one of its
     /// faces. Windows win ties (within the tolerance), so that a path grazing a flat vertex
     /// does not bend there.
-    fn best_at_vertex(&self, dist: &[T], v: u32) -> (T, Option<(usize, Arrival<T>)>) {
+    /// Vertices in `visited` are not arrivals (coincident vertices tie at distance 0).
+    fn best_at_vertex(
+        &self,
+        dist: &[T],
+        v: u32,
+        visited: &[u32],
+    ) -> (T, Option<(usize, Arrival<T>)>) {
         let frames = &self.frames;
         let inf = lit::<T>(f64::INFINITY);
         let (mut best_w, mut how_w) = (inf, None);
@@ -138,7 +139,7 @@ impl<T: Real> KeptWindows<T> {
             let k = (hout % 3) as usize;
             let q = frames.face_corners(face)[k];
             for (i, c) in frames.face_corners(face).iter().enumerate() {
-                if i == k {
+                if i == k || visited.contains(&frames.faces[face][i]) {
                     continue;
                 }
                 let d = dist[frames.faces[face][i] as usize] + crate::window::dist2(q, *c);
@@ -199,8 +200,7 @@ impl<T: Real> GeodesicField<T> {
         let face = point.face.index();
         let b = validate_bary(frames, face, point.bary)?;
         let dist = &self.distances;
-        let q = frame_point(frames, face, b);
-        let (d0, _) = kept.best(dist, face, q, None);
+        let (d0, _) = kept.best(dist, face, b, None, &[]);
         if !d0.is_finite() || kept.max_distance.is_some_and(|m| d0 > m) {
             return Err(GeodesicError::Unreachable);
         }
@@ -214,10 +214,11 @@ impl<T: Real> GeodesicField<T> {
             Some(k) => At::Vertex(frames.faces[face][k]),
             None => At::Face {
                 face,
-                q,
+                bary: b,
                 skip: None,
             },
         };
+        let mut visited = Vec::new();
         let limit = 4 * (frames.faces.len() + frames.n_vertices) + 16;
         for _ in 0..limit {
             let (face, how) = match at {
@@ -229,15 +230,34 @@ impl<T: Real> GeodesicField<T> {
                             distance: d0,
                         });
                     }
-                    match kept.best_at_vertex(dist, v) {
+                    visited.push(v);
+                    match kept.best_at_vertex(dist, v, &visited) {
                         (_, Some((face, how))) => (face, how),
                         _ => break,
                     }
                 }
-                At::Face { face, q, skip } => (face, kept.best(dist, face, q, skip).1),
+                At::Face { face, bary, skip } => {
+                    (face, kept.best(dist, face, bary, skip, &visited).1)
+                }
             };
             match how {
                 Arrival::Window { he, x } => {
+                    // A ray through an end of the edge arrives at that vertex.
+                    let e = frames.he[he as usize];
+                    let end_tol = crate::geometry::rel_tol::<T>() * e.len;
+                    let through = if x <= end_tol {
+                        Some(e.start)
+                    } else if x >= e.len - end_tol {
+                        Some(e.end)
+                    } else {
+                        None
+                    };
+                    if let Some(u) = through.filter(|u| !visited.contains(u)) {
+                        points.push(vertex_point(frames, u));
+                        vertices.push(Some(VertexId(u)));
+                        at = At::Vertex(u);
+                        continue;
+                    }
                     points.push(SurfacePoint {
                         face: FaceId(he / 3),
                         bary: edge_bary(frames, he, x),
@@ -252,7 +272,7 @@ impl<T: Real> GeodesicField<T> {
                     let bt = edge_bary(frames, t, xt);
                     at = At::Face {
                         face: g,
-                        q: frame_point(frames, g, bt),
+                        bary: bt,
                         skip: Some(t),
                     };
                 }
@@ -268,11 +288,9 @@ impl<T: Real> GeodesicField<T> {
                         .iter()
                         .find(|p| p.face as usize == face)
                         .ok_or(GeodesicError::PathNotTraced)?;
-                    let e = frames.he[3 * face];
-                    let (b1, b2) = to_bary(e.len, e.cx, e.cy, p.p);
                     points.push(SurfacePoint {
                         face: FaceId(face as u32),
-                        bary: [T::one() - b1 - b2, b1, b2],
+                        bary: p.bary,
                     });
                     vertices.push(None);
                     return Ok(GeodesicPath {

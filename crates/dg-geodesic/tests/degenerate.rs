@@ -170,6 +170,32 @@ fn some_edges(m: &Mesh, step: usize) -> Vec<(u32, u32)> {
     out.into_iter().step_by(step).collect()
 }
 
+/// Paths on a degenerate mesh reach the source and are as long as the distance.
+fn check_paths(m: &Mesh, source: u32, what: &str) {
+    let mesh = TriMesh::try_new(m.0.clone(), m.1.clone()).expect("valid mesh");
+    let diag = diagonal(&mesh);
+    let field = GeodesicSolver::new(&mesh)
+        .solve(
+            &[GeodesicSource::Vertex(VertexId(source))],
+            &GeodesicOptions::default().with_keep_windows(true),
+        )
+        .expect("solve");
+    for v in (0..mesh.n_vertices() as u32).step_by(3) {
+        let path = field
+            .trace_path_from_vertex(VertexId(v))
+            .unwrap_or_else(|e| panic!("{what}: path from {v}: {e}"));
+        let d = field.distances()[v as usize];
+        assert!(
+            (path.length(&mesh) - d).abs() <= 1e-9 * diag,
+            "{what}: path from {v}: length {} vs {d}",
+            path.length(&mesh)
+        );
+        // It ends at the source (or at a vertex coincident with it).
+        let end = *path.positions(&mesh).last().expect("points");
+        assert!((end - mesh.position(VertexId(source))).norm() <= 1e-12 * diag);
+    }
+}
+
 #[test]
 fn coincident_vertices() {
     for (name, clean) in test_meshes() {
@@ -178,12 +204,9 @@ fn coincident_vertices() {
             for (a, b) in some_edges(&m, 29) {
                 split_edge(&mut m, a, b, 0.0, Vector3::zeros(), false);
             }
-            check_against_clean(
-                &clean,
-                &m,
-                source,
-                &format!("{name} coincident, source {source}"),
-            );
+            let what = format!("{name} coincident, source {source}");
+            check_against_clean(&clean, &m, source, &what);
+            check_paths(&m, source, &what);
         }
     }
 }
@@ -213,7 +236,9 @@ fn ten_percent_of_vertices_within_1e9_of_a_neighbour() {
             split_edge(&mut m, a, b, 1e-9 / len, Vector3::zeros(), false);
         }
         assert!(m.0.len() >= n + n / 10);
-        check_against_clean(&clean, &m, 3, &format!("{name} 10% near-duplicates"));
+        let what = format!("{name} 10% near-duplicates");
+        check_against_clean(&clean, &m, 3, &what);
+        check_paths(&m, 3, &what);
     }
 }
 
@@ -236,12 +261,9 @@ fn zero_area_faces_and_slivers() {
                 };
                 split_edge(&mut m, a, b, 0.5, off, true);
             }
-            check_against_clean(
-                &clean,
-                &m,
-                11,
-                &format!("{name} flat faces, offset {offset}"),
-            );
+            let what = format!("{name} flat faces, offset {offset}");
+            check_against_clean(&clean, &m, 11, &what);
+            check_paths(&m, 11, &what);
         }
     }
 }
