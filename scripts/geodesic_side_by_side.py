@@ -9,7 +9,9 @@ its runs; the ratio is taken within the same run, under the same machine load (p
 time alone.
 
     cargo build --release -p dg-geodesic --example geodesic_timing
-    /work/peers-venv/bin/python scripts/geodesic_side_by_side.py [--peer-timeout 300] [--large]
+    python scripts/geodesic_side_by_side.py [--peer-timeout 300] [--large]
+
+(a Python with numpy and pygeodesic 0.1.11).
 
 The meshes: bunny_70k (data/meshes), bunny_70k Loop-subdivided once (282,720 faces) and, with
 --large, twice (1,130,880 faces), and the flat 1 x 10000 strip (20,000 faces), source vertex

@@ -58,6 +58,16 @@
 //! shortest path bends, so they emit nothing. The working memory is the pending windows only
 //! ([`GeodesicStats::peak_windows`], ~48 bytes each for `f64`) plus `O(V + F)`.
 //!
+//! # Shortest paths
+//! With [`GeodesicOptions::with_keep_windows`] the propagated windows are kept (the interval,
+//! source image and distance of each, 48 bytes for `f64`; nothing else of the propagation).
+//! [`GeodesicField::trace_path`] walks back from a surface point: in each face it finds what
+//! gives the point its distance (a window through one of the face's edges, a corner, a
+//! point source; windows win ties within the tolerance), follows that straight ray to the
+//! next edge or vertex and continues there, until it reaches a source. The path bends only
+//! at saddle and boundary vertices (on degenerate meshes also at the ends of degenerate
+//! edges, where rays are not tracked), and its length is the distance.
+//!
 //! # Layout
 //! `geometry` packs the frames of the half-edges from dg-mesh's intrinsic layer; `window`
 //! holds the window algebra (pure functions: distances, ties of two windows, trimming,
