@@ -88,6 +88,7 @@ pub mod intrinsic;
 pub mod io;
 mod mesh;
 pub mod polar;
+pub mod repair;
 mod scratch;
 pub mod stencil;
 mod surface_point;
@@ -99,6 +100,10 @@ pub use error::{BarycentricProblem, MeshError};
 pub use ids::{EdgeId, FaceData, FaceId, HalfEdgeId, VertexData, VertexId};
 pub use intrinsic::IntrinsicGeometry;
 pub use mesh::{MeshReport, NEAR_DEGENERATE_ANGLE_DEGREES, TriMesh};
+pub use repair::{
+    Element, FaceMap, MeshValues, NonOrientable, PolygonSoup, RepairAction, RepairError,
+    RepairKind, RepairMaps, RepairOptions, RepairReport, Repaired, Weld, repair,
+};
 pub use stencil::{DEFAULT_MAX_POINTS, RingStencils, StencilOptions};
 pub use surface_point::{SurfaceLocation, SurfacePoint, barycentric_tolerance};
 pub use tangent::{TangentFrame, area_weighted_normal, tangent_frames};

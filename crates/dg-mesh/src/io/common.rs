@@ -4,6 +4,8 @@
 use dg_core::{Real, Vector3, lit, to_f64};
 
 use super::error::{IoError, Location};
+use super::{LoadReport, LoadedSoup, VertexProperty};
+use crate::PolygonSoup;
 
 /// Converts a vertex read as `f64` to `T`, rejecting NaN, infinities and values that overflow `T`.
 #[inline]
@@ -49,15 +51,63 @@ pub(crate) fn check_index(
     }
 }
 
-/// Appends the fan triangulation `(p0, p_k, p_{k+1})` of a polygon with at least three corners;
-/// returns whether the polygon had more than three corners.
-#[inline]
-pub(crate) fn push_polygon(faces: &mut Vec<[u32; 3]>, polygon: &[u32]) -> bool {
-    debug_assert!(polygon.len() >= 3);
-    for k in 1..polygon.len() - 1 {
-        faces.push([polygon[0], polygon[k], polygon[k + 1]]);
+/// What a parser produces: positions, polygons (flat), vertex properties, the load report.
+pub(crate) struct Parsed<T> {
+    pub(crate) positions: Vec<Vector3<T>>,
+    pub(crate) offsets: Vec<usize>,
+    pub(crate) indices: Vec<u32>,
+    pub(crate) vertex_properties: Vec<VertexProperty>,
+    pub(crate) report: LoadReport,
+}
+
+impl<T: Real> Parsed<T> {
+    pub(crate) fn new(report: LoadReport) -> Self {
+        Parsed {
+            positions: Vec::new(),
+            offsets: vec![0],
+            indices: Vec::new(),
+            vertex_properties: Vec::new(),
+            report,
+        }
     }
-    polygon.len() > 3
+
+    /// Reserves room for `n` polygons (of three corners).
+    pub(crate) fn reserve_faces(&mut self, n: usize) {
+        self.offsets.reserve(n);
+        self.indices.reserve(3 * n);
+    }
+
+    /// Appends a polygon with at least three corners, counting it in
+    /// [`LoadReport::polygons_triangulated`] when it has more than three.
+    #[inline]
+    pub(crate) fn push_polygon(&mut self, polygon: &[u32]) {
+        debug_assert!(polygon.len() >= 3);
+        self.indices.extend_from_slice(polygon);
+        self.offsets.push(self.indices.len());
+        if polygon.len() > 3 {
+            self.report.polygons_triangulated += 1;
+        }
+    }
+
+    /// Whether no polygon was read.
+    pub(crate) fn has_no_faces(&self) -> bool {
+        self.offsets.len() == 1
+    }
+
+    /// The soup and its extras.
+    pub(crate) fn into_soup(self) -> LoadedSoup<T> {
+        LoadedSoup {
+            soup: PolygonSoup::from_parts(self.positions, self.offsets, self.indices),
+            vertex_properties: self.vertex_properties,
+            report: self.report,
+        }
+    }
+
+    /// The triangles, polygons triangulated inside themselves (fan when convex).
+    #[cfg(test)]
+    pub(crate) fn into_raw(self, file: &str) -> Result<crate::io::RawMesh<T>, IoError> {
+        self.into_soup().into_raw(file)
+    }
 }
 
 /// The capacity to reserve for `declared` items when each needs at least `min_bytes` of the

@@ -138,7 +138,7 @@ pub enum IoError {
     },
     /// A vertex coordinate is NaN or infinite, or overflows the scalar type (e.g. `1e300` read
     /// as `f32`).
-    #[error("{file}, {at}: vertex {vertex} has a non-finite coordinate ({value})")]
+    #[error("{file}, {at}: {}", non_finite_text(at, *vertex, *value))]
     NonFiniteCoordinate {
         /// The file.
         file: String,
@@ -172,6 +172,16 @@ pub enum IoError {
         #[source]
         source: crate::MeshError,
     },
+    /// The file was read but its polygons could not be repaired (or triangulated): see
+    /// [`crate::RepairError`].
+    #[error("{file}: {source}")]
+    Repair {
+        /// The file.
+        file: String,
+        /// The repair error.
+        #[source]
+        source: crate::RepairError,
+    },
     /// A writer was given a per-vertex attribute it cannot store: wrong length, a name that is
     /// not a valid PLY identifier or clashes with another property, or scalars for OBJ (which
     /// has no place for them).
@@ -202,6 +212,7 @@ impl IoError {
             | IoError::NonFiniteCoordinate { file, .. }
             | IoError::Unsupported { file, .. }
             | IoError::InvalidMesh { file, .. }
+            | IoError::Repair { file, .. }
             | IoError::InvalidAttribute { file, .. } => file,
         }
     }
@@ -224,6 +235,16 @@ impl IoError {
             | IoError::Unsupported { at, .. } => Some(at),
             _ => None,
         }
+    }
+}
+
+/// "non-finite coordinate inf", naming the vertex unless the location already does.
+fn non_finite_text(at: &Location, vertex: usize, value: f64) -> String {
+    match at {
+        Location::Element { element, index } if element == "vertex" && *index == vertex => {
+            format!("non-finite coordinate ({value})")
+        }
+        _ => format!("vertex {vertex} has a non-finite coordinate ({value})"),
     }
 }
 

@@ -14,8 +14,14 @@
 //! | OFF | text | `[ST][C][N]OFF`, counts, positions, faces | colours, normals, texture coordinates |
 //! | STL | ASCII, binary | triangles; equal corners welded into one vertex | normals, attributes |
 //!
-//! Polygons with more than three corners are fan-triangulated, `(p0, p_k, p_k+1)`, and counted in
-//! [`LoadReport::polygons_triangulated`]. Coordinates are parsed as `f64` (correctly rounded for
+//! Polygons with more than three corners are triangulated inside themselves (a fan when convex,
+//! ear clipping otherwise; see [`crate::repair`]) and counted in
+//! [`LoadReport::polygons_triangulated`]. [`read_polygon_soup`] and
+//! [`parse_polygon_soup_bytes`] return the polygons as read ([`LoadedSoup`]), and
+//! [`read_mesh_repaired`] repairs them into a manifold mesh ([`crate::repair()`]).
+//!
+//! Text formats accept `\n`, `\r\n` and lone `\r` line ends and a UTF-8 byte-order mark; a
+//! file that is not text (UTF-16, binary data) is refused with a message that says so. Coordinates are parsed as `f64` (correctly rounded for
 //! text, exact for binary) and converted to `T`, so binary `float`/`double` data and shortest
 //! round-trip decimals come back bit-exact.
 //!
@@ -25,8 +31,10 @@
 //! elements than the remaining bytes can hold fails with [`IoError::Truncated`] before allocating.
 //!
 //! # Writing
-//! [`write_mesh`] picks OBJ or PLY from the extension; [`write_obj`] and [`write_ply`] write to
-//! any [`Write`]. [`WriteOptions`] selects the PLY encoding (ASCII, binary little or big endian),
+//! [`write_mesh`] picks OBJ or PLY from the extension and writes through
+//! [`write_atomically`] (temporary file beside the target, then rename: a failed write leaves
+//! the old file intact); [`write_obj`] and [`write_ply`] write to any [`Write`].
+//! [`is_same_file`] tells whether an output path is one of the inputs. [`WriteOptions`] selects the PLY encoding (ASCII, binary little or big endian),
 //! `double` or `float` positions, per-vertex RGB colours (`uchar red green blue`) and named
 //! per-vertex scalar properties (`float` or `double`, PLY only), in the standard header layout
 //! that MeshLab and trimesh read.
@@ -54,6 +62,7 @@
 //! # Ok::<(), dg_mesh::io::IoError>(())
 //! ```
 
+mod atomic;
 mod common;
 mod error;
 mod obj;
@@ -70,7 +79,9 @@ use std::path::Path;
 use dg_core::{Real, Vector3};
 
 use crate::TriMesh;
+use crate::repair::{self, PolygonSoup, RepairOptions, Repaired};
 
+pub use atomic::{is_same_file, write_atomically};
 pub use error::{IoError, Location};
 pub use write::{Precision, ScalarValues, VertexScalar, WriteOptions};
 
@@ -147,7 +158,7 @@ pub struct LoadReport {
     pub format: Format,
     /// The encoding found.
     pub encoding: Encoding,
-    /// Polygons with more than three corners that were fan-triangulated.
+    /// Polygons with more than three corners (triangulated inside themselves).
     pub polygons_triangulated: usize,
     /// STL: corners merged into an earlier vertex with equal coordinates (`3·n_triangles −
     /// n_vertices`).
@@ -199,17 +210,6 @@ pub struct RawMesh<T> {
     pub report: LoadReport,
 }
 
-impl<T> RawMesh<T> {
-    fn new(report: LoadReport) -> Self {
-        RawMesh {
-            positions: Vec::new(),
-            faces: Vec::new(),
-            vertex_properties: Vec::new(),
-            report,
-        }
-    }
-}
-
 impl<T: Real> RawMesh<T> {
     /// Validates the triangles with [`TriMesh::try_new`].
     ///
@@ -255,6 +255,155 @@ impl<T> LoadedMesh<T> {
     }
 }
 
+/// The polygons of a mesh file as read (no triangulation, no validation of the faces), with
+/// the extra vertex properties and the load report.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoadedSoup<T> {
+    /// Positions (all finite) and polygons (indices all in range, at least 3 corners each).
+    pub soup: PolygonSoup<T>,
+    /// Extra per-vertex scalar properties (PLY only), one value per soup vertex.
+    pub vertex_properties: Vec<VertexProperty>,
+    /// What the reader did (`polygons_triangulated` counts the polygons of more than three
+    /// corners, which are triangulated later).
+    pub report: LoadReport,
+}
+
+impl<T: Real> LoadedSoup<T> {
+    /// Triangulates the polygons inside themselves (fan when convex, else ear clipping; see
+    /// [`crate::repair`]) into the unvalidated triangles of a [`RawMesh`].
+    ///
+    /// # Errors
+    /// [`IoError::Repair`] with [`crate::RepairError::PolygonTooLarge`] for a non-convex polygon
+    /// of more than [`crate::repair::DEFAULT_MAX_EAR_CLIPPING_CORNERS`] corners.
+    pub fn into_raw(self, file: &str) -> Result<RawMesh<T>, IoError> {
+        let faces = if self.soup.n_polygons() == 0 {
+            Vec::new()
+        } else {
+            repair::triangulate_polygons(&self.soup, repair::DEFAULT_MAX_EAR_CLIPPING_CORNERS)
+                .map_err(|source| IoError::Repair {
+                    file: file.to_owned(),
+                    source,
+                })?
+                .triangles
+        };
+        let (positions, _, _) = self.soup.into_parts();
+        Ok(RawMesh {
+            positions,
+            faces,
+            vertex_properties: self.vertex_properties,
+            report: self.report,
+        })
+    }
+
+    /// Repairs the soup ([`crate::repair()`]).
+    ///
+    /// # Errors
+    /// [`IoError::Repair`] (with `file` set to `file`).
+    pub fn repair(self, file: &str, options: &RepairOptions) -> Result<RepairedFile<T>, IoError> {
+        let repaired = repair::repair(self.soup, options).map_err(|source| IoError::Repair {
+            file: file.to_owned(),
+            source,
+        })?;
+        Ok(RepairedFile {
+            repaired,
+            vertex_properties: self.vertex_properties,
+            report: self.report,
+        })
+    }
+}
+
+/// A mesh file read and repaired: the [`Repaired`] mesh with its report and maps, the file's
+/// extra vertex properties (one value per **input** vertex; carry them to the mesh with
+/// [`crate::RepairMaps::values_to_mesh`]) and the load report.
+#[derive(Debug, Clone)]
+pub struct RepairedFile<T> {
+    /// The repaired mesh, what was done, the maps.
+    pub repaired: Repaired<T>,
+    /// Extra per-vertex scalar properties (PLY only), one value per input vertex.
+    pub vertex_properties: Vec<VertexProperty>,
+    /// What the reader did.
+    pub report: LoadReport,
+}
+
+/// Parses a mesh file held in memory into its polygons (see [`LoadedSoup`]).
+///
+/// # Errors
+/// The parse errors of [`parse_mesh_bytes`].
+pub fn parse_polygon_soup_bytes<T: Real>(
+    bytes: &[u8],
+    format: Format,
+    file: &str,
+) -> Result<LoadedSoup<T>, IoError> {
+    let parsed = match format {
+        Format::Obj => obj::parse_soup(bytes, file),
+        Format::Ply => ply::parse_soup(bytes, file),
+        Format::Off => off::parse_soup(bytes, file),
+        Format::Stl => stl::parse_soup(bytes, file),
+    }?;
+    Ok(parsed.into_soup())
+}
+
+fn read_file(path: &Path) -> Result<(Format, String, Vec<u8>), IoError> {
+    let format = Format::from_path(path)?;
+    let file = path.display().to_string();
+    let bytes = fs::read(path).map_err(|source| IoError::Io {
+        file: file.clone(),
+        source,
+    })?;
+    Ok((format, file, bytes))
+}
+
+/// Reads a mesh file (format by extension) into its polygons, without triangulating or
+/// validating them.
+///
+/// # Errors
+/// [`IoError::UnknownFormat`], [`IoError::Io`] and the parse errors of the format.
+pub fn read_polygon_soup<T: Real>(path: impl AsRef<Path>) -> Result<LoadedSoup<T>, IoError> {
+    let (format, file, bytes) = read_file(path.as_ref())?;
+    parse_polygon_soup_bytes(&bytes, format, &file)
+}
+
+/// Reads a polygon soup from a reader (errors name the file `<memory>`).
+///
+/// # Errors
+/// [`IoError::Io`] and the parse errors of the format.
+pub fn read_polygon_soup_from<T: Real>(
+    mut reader: impl Read,
+    format: Format,
+) -> Result<LoadedSoup<T>, IoError> {
+    let mut bytes = Vec::new();
+    reader
+        .read_to_end(&mut bytes)
+        .map_err(|source| IoError::Io {
+            file: MEMORY.to_owned(),
+            source,
+        })?;
+    parse_polygon_soup_bytes(&bytes, format, MEMORY)
+}
+
+/// Reads a mesh file and repairs it ([`crate::repair()`]): what every command of the CLI does
+/// by default.
+///
+/// # Errors
+/// As [`read_polygon_soup`], and [`IoError::Repair`] when the repair refuses.
+///
+/// # Example
+/// ```no_run
+/// use dg_mesh::RepairOptions;
+/// let read = dg_mesh::io::read_mesh_repaired::<f64>("cow.obj", &RepairOptions::default())?;
+/// for line in read.repaired.report.lines() {
+///     eprintln!("dg: note: {line}");
+/// }
+/// # Ok::<(), dg_mesh::io::IoError>(())
+/// ```
+pub fn read_mesh_repaired<T: Real>(
+    path: impl AsRef<Path>,
+    options: &RepairOptions,
+) -> Result<RepairedFile<T>, IoError> {
+    let (format, file, bytes) = read_file(path.as_ref())?;
+    parse_polygon_soup_bytes(&bytes, format, &file)?.repair(&file, options)
+}
+
 /// Parses a mesh file held in memory, without validating the triangles.
 ///
 /// `file` names the source in errors. The result's indices are all in range and its positions
@@ -279,12 +428,7 @@ pub fn parse_mesh_bytes<T: Real>(
     format: Format,
     file: &str,
 ) -> Result<RawMesh<T>, IoError> {
-    match format {
-        Format::Obj => obj::parse(bytes, file),
-        Format::Ply => ply::parse(bytes, file),
-        Format::Off => off::parse(bytes, file),
-        Format::Stl => stl::parse(bytes, file),
-    }
+    parse_polygon_soup_bytes(bytes, format, file)?.into_raw(file)
 }
 
 /// Reads and validates a mesh file, choosing the format by extension.
@@ -301,13 +445,7 @@ pub fn parse_mesh_bytes<T: Real>(
 /// # Ok::<(), dg_mesh::io::IoError>(())
 /// ```
 pub fn read_mesh<T: Real>(path: impl AsRef<Path>) -> Result<LoadedMesh<T>, IoError> {
-    let path = path.as_ref();
-    let format = Format::from_path(path)?;
-    let file = path.display().to_string();
-    let bytes = fs::read(path).map_err(|source| IoError::Io {
-        file: file.clone(),
-        source,
-    })?;
+    let (format, file, bytes) = read_file(path.as_ref())?;
     parse_mesh_bytes(&bytes, format, &file)?.try_into_loaded(&file)
 }
 
@@ -415,11 +553,10 @@ pub fn write_mesh<T: Real>(
         }
     };
     options.check(mesh.n_vertices(), format == Format::Obj, &file)?;
-    let out = fs::File::create(path).map_err(|source| IoError::Io {
-        file: file.clone(),
-        source,
-    })?;
-    write_as(out, mesh, options, format, &file)
+    write_atomically(path, |out| match format {
+        Format::Obj => obj::write(out, mesh.positions(), mesh.faces(), options),
+        _ => ply::write(out, mesh.positions(), mesh.faces(), options),
+    })
 }
 
 fn write_as<T: Real>(

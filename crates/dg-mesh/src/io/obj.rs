@@ -10,16 +10,24 @@ use std::io::Write;
 
 use dg_core::{Real, to_f64};
 
-use super::common::{check_index, make_vertex, malformed, push_polygon};
+use super::common::Parsed;
+use super::common::{check_index, make_vertex, malformed};
 use super::error::{IoError, Location};
-use super::text::{Lines, parse_f64, parse_i64, strip_bom, strip_comment, tokens};
+use super::text::{Lines, check_text, parse_f64, parse_i64, strip_bom, strip_comment, tokens};
 use super::write::WriteOptions;
-use super::{Encoding, Format, LoadReport, RawMesh};
+use super::{Encoding, Format, LoadReport};
 
 /// Parses an OBJ file held in memory.
-pub(crate) fn parse<T: Real>(bytes: &[u8], file: &str) -> Result<RawMesh<T>, IoError> {
+#[cfg(test)]
+pub(crate) fn parse<T: Real>(bytes: &[u8], file: &str) -> Result<crate::io::RawMesh<T>, IoError> {
+    parse_soup(bytes, file)?.into_raw(file)
+}
+
+/// Parses into polygons.
+pub(crate) fn parse_soup<T: Real>(bytes: &[u8], file: &str) -> Result<Parsed<T>, IoError> {
+    check_text(bytes, file)?;
     let bytes = strip_bom(bytes);
-    let mut mesh = RawMesh::new(LoadReport::new(Format::Obj, Encoding::Ascii));
+    let mut mesh = Parsed::new(LoadReport::new(Format::Obj, Encoding::Ascii));
     let mut polygon: Vec<u32> = Vec::new();
     // The largest positive index used so far and the line of the first face that used it:
     // OBJ allows faces to refer to vertices defined further down.
@@ -76,7 +84,7 @@ pub(crate) fn parse<T: Real>(bytes: &[u8], file: &str) -> Result<RawMesh<T>, IoE
             n_vertices: mesh.positions.len(),
         });
     }
-    if mesh.positions.is_empty() && mesh.faces.is_empty() {
+    if mesh.positions.is_empty() && mesh.has_no_faces() {
         return Err(IoError::Empty {
             file: file.to_owned(),
         });
@@ -86,7 +94,7 @@ pub(crate) fn parse<T: Real>(bytes: &[u8], file: &str) -> Result<RawMesh<T>, IoE
 
 /// Reads one statement (one logical line) into the mesh.
 fn statement_into<T: Real>(
-    mesh: &mut RawMesh<T>,
+    mesh: &mut Parsed<T>,
     statement: &[u8],
     line: usize,
     file: &str,
@@ -163,9 +171,7 @@ fn statement_into<T: Real>(
                     statement,
                 ));
             }
-            if push_polygon(&mut mesh.faces, polygon) {
-                mesh.report.polygons_triangulated += 1;
-            }
+            mesh.push_polygon(polygon);
         }
         _ => mesh.report.ignored_lines += 1,
     }
@@ -220,6 +226,8 @@ pub(crate) fn write<T: Real>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[allow(unused_imports)]
+    use crate::io::RawMesh;
 
     fn parse64(text: &str) -> Result<RawMesh<f64>, IoError> {
         parse(text.as_bytes(), "t.obj")
@@ -246,10 +254,14 @@ mod tests {
     }
 
     #[test]
-    fn fans_polygons_and_counts_them() {
-        let m = parse64("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 2 0\nf 1 2 3 4 5\n").unwrap();
+    fn fans_convex_polygons_and_counts_them() {
+        let m = parse64("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0.5 1.5 0\nv 0 1 0\nf 1 2 3 4 5\n").unwrap();
         assert_eq!(m.faces, vec![[0, 1, 2], [0, 2, 3], [0, 3, 4]]);
         assert_eq!(m.report.polygons_triangulated, 1);
+        // Not convex at corner 4 (an arrow head): no triangle may use the outside diagonal 0–2.
+        let m = parse64("v 0 0 0\nv 2 0 0\nv 2 2 0\nv 1 0.5 0\nf 1 2 3 4\n").unwrap();
+        assert_eq!(m.faces.len(), 2);
+        assert!(m.faces.iter().all(|t| t.contains(&3) && t.contains(&1)));
     }
 
     #[test]

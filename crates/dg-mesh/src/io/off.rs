@@ -8,18 +8,27 @@
 
 use dg_core::Real;
 
+use super::common::Parsed;
 use super::common::{
-    MAX_VERTICES, capped_capacity, check_index, make_vertex, malformed, push_polygon,
-    too_many_vertices, trailing, truncated,
+    MAX_VERTICES, capped_capacity, check_index, make_vertex, malformed, too_many_vertices,
+    trailing, truncated,
 };
 use super::error::{IoError, Location};
 use super::text::{
-    Lines, is_blank, parse_count, parse_f64, parse_i64, strip_bom, strip_comment, tokens,
+    Lines, check_text, is_blank, parse_count, parse_f64, parse_i64, strip_bom, strip_comment,
+    tokens,
 };
-use super::{Encoding, Format, LoadReport, RawMesh};
+use super::{Encoding, Format, LoadReport};
 
 /// Parses an OFF file held in memory.
-pub(crate) fn parse<T: Real>(bytes: &[u8], file: &str) -> Result<RawMesh<T>, IoError> {
+#[cfg(test)]
+pub(crate) fn parse<T: Real>(bytes: &[u8], file: &str) -> Result<crate::io::RawMesh<T>, IoError> {
+    parse_soup(bytes, file)?.into_raw(file)
+}
+
+/// Parses into polygons.
+pub(crate) fn parse_soup<T: Real>(bytes: &[u8], file: &str) -> Result<Parsed<T>, IoError> {
+    check_text(bytes, file)?;
     let bytes = strip_bom(bytes);
     let mut lines = Lines::new(bytes, 1)
         .map(|(n, l)| (n, strip_comment(l)))
@@ -103,11 +112,11 @@ pub(crate) fn parse<T: Real>(bytes: &[u8], file: &str) -> Result<RawMesh<T>, IoE
         return Err(too_many_vertices(file, at_counts, n_vertices));
     }
 
-    let mut mesh = RawMesh::new(LoadReport::new(Format::Off, Encoding::Ascii));
+    let mut mesh = Parsed::new(LoadReport::new(Format::Off, Encoding::Ascii));
     // Never trust the counts: "x y z\n" needs at least 6 bytes of the file, "3 a b c\n" 8.
     mesh.positions
         .reserve(capped_capacity(n_vertices, bytes.len(), 6));
-    mesh.faces.reserve(capped_capacity(n_faces, bytes.len(), 8));
+    mesh.reserve_faces(capped_capacity(n_faces, bytes.len(), 8));
 
     let mut last_line = counts_line;
     for vertex in 0..n_vertices as usize {
@@ -169,9 +178,7 @@ pub(crate) fn parse<T: Real>(bytes: &[u8], file: &str) -> Result<RawMesh<T>, IoE
         if toks.next().is_some() {
             mesh.report.ignored_lines += 1;
         }
-        if push_polygon(&mut mesh.faces, &polygon) {
-            mesh.report.polygons_triangulated += 1;
-        }
+        mesh.push_polygon(&polygon);
     }
 
     if let Some((number, line)) = lines.next() {
@@ -183,6 +190,8 @@ pub(crate) fn parse<T: Real>(bytes: &[u8], file: &str) -> Result<RawMesh<T>, IoE
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[allow(unused_imports)]
+    use crate::io::RawMesh;
 
     fn parse64(text: &str) -> Result<RawMesh<f64>, IoError> {
         parse(text.as_bytes(), "t.off")

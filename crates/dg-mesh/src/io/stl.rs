@@ -13,10 +13,10 @@ use std::hash::{BuildHasherDefault, Hasher};
 
 use dg_core::{Real, Vector3};
 
-use super::common::{make_vertex, malformed, push_polygon, trailing, truncated};
+use super::common::{Parsed, make_vertex, malformed, trailing, truncated};
 use super::error::{IoError, Location};
-use super::text::{TokenStream, parse_f64, strip_bom};
-use super::{Encoding, Format, LoadReport, RawMesh};
+use super::text::{TokenStream, check_text, parse_f64, strip_bom};
+use super::{Encoding, Format, LoadReport};
 
 /// Size of the binary header plus the triangle count.
 const BINARY_HEADER: usize = 84;
@@ -24,7 +24,13 @@ const BINARY_HEADER: usize = 84;
 const BINARY_RECORD: usize = 50;
 
 /// Parses an STL file held in memory.
-pub(crate) fn parse<T: Real>(bytes: &[u8], file: &str) -> Result<RawMesh<T>, IoError> {
+#[cfg(test)]
+pub(crate) fn parse<T: Real>(bytes: &[u8], file: &str) -> Result<crate::io::RawMesh<T>, IoError> {
+    parse_soup(bytes, file)?.into_raw(file)
+}
+
+/// Parses into polygons (corners welded exactly).
+pub(crate) fn parse_soup<T: Real>(bytes: &[u8], file: &str) -> Result<Parsed<T>, IoError> {
     if bytes.iter().all(|b| b.is_ascii_whitespace()) {
         return Err(IoError::Empty {
             file: file.to_owned(),
@@ -38,8 +44,9 @@ pub(crate) fn parse<T: Real>(bytes: &[u8], file: &str) -> Result<RawMesh<T>, IoE
         if expected_bytes == bytes.len() as u64 {
             return parse_binary(bytes, declared as usize, file);
         }
-        let looks_binary = !strip_bom(bytes).trim_ascii_start().starts_with(b"solid")
-            || bytes[BINARY_HEADER..].iter().any(|&b| b == 0 || b >= 0x80);
+        let start = strip_bom(bytes).trim_ascii_start();
+        let solid = start.len() >= 5 && start[..5].eq_ignore_ascii_case(b"solid");
+        let looks_binary = !solid || bytes[BINARY_HEADER..].iter().any(|&b| b == 0 || b >= 0x80);
         if looks_binary {
             return Err(IoError::SizeMismatch {
                 file: file.to_owned(),
@@ -96,28 +103,24 @@ impl<T: Real> Welder<T> {
         Ok(index as u32)
     }
 
-    fn finish(self, faces: Vec<[u32; 3]>, encoding: Encoding, polygons: usize) -> RawMesh<T> {
-        let mut report = LoadReport::new(Format::Stl, encoding);
-        report.vertices_welded = self.corners - self.positions.len();
-        report.polygons_triangulated = polygons;
-        RawMesh {
-            positions: self.positions,
-            faces,
-            vertex_properties: Vec::new(),
-            report,
-        }
+    fn finish(self, mut out: Parsed<T>, encoding: Encoding) -> Parsed<T> {
+        out.report.encoding = encoding;
+        out.report.vertices_welded = self.corners - self.positions.len();
+        out.positions = self.positions;
+        out
     }
 }
 
 /// Reads `n` 50-byte records after the 84-byte header (the caller checked the size).
-fn parse_binary<T: Real>(bytes: &[u8], n: usize, file: &str) -> Result<RawMesh<T>, IoError> {
+fn parse_binary<T: Real>(bytes: &[u8], n: usize, file: &str) -> Result<Parsed<T>, IoError> {
     if n == 0 {
         return Err(IoError::Empty {
             file: file.to_owned(),
         });
     }
     let mut welder = Welder::with_capacity(n);
-    let mut faces = Vec::with_capacity(n);
+    let mut faces = Parsed::new(LoadReport::new(Format::Stl, Encoding::BinaryLittleEndian));
+    faces.reserve_faces(n);
     for (facet, record) in bytes[BINARY_HEADER..]
         .chunks_exact(BINARY_RECORD)
         .enumerate()
@@ -138,20 +141,22 @@ fn parse_binary<T: Real>(bytes: &[u8], n: usize, file: &str) -> Result<RawMesh<T
             };
             welder.vertex([c(0), c(1), c(2)], file, at)
         };
-        faces.push([corner(0)?, corner(1)?, corner(2)?]);
+        let t = [corner(0)?, corner(1)?, corner(2)?];
+        faces.push_polygon(&t);
     }
-    Ok(welder.finish(faces, Encoding::BinaryLittleEndian, 0))
+    Ok(welder.finish(faces, Encoding::BinaryLittleEndian))
 }
 
 /// Reads the `solid … endsolid` blocks of an ASCII STL.
-fn parse_ascii<T: Real>(bytes: &[u8], file: &str) -> Result<RawMesh<T>, IoError> {
+fn parse_ascii<T: Real>(bytes: &[u8], file: &str) -> Result<Parsed<T>, IoError> {
+    check_text(bytes, file)?;
     let bytes = strip_bom(bytes);
     let mut ts = TokenStream::new(bytes, 1);
     // `facet normal n n n outer loop vertex x y z …` takes well over 50 bytes per triangle.
     let mut welder = Welder::with_capacity(bytes.len() / 64);
-    let mut faces = Vec::with_capacity(bytes.len() / 64);
+    let mut faces = Parsed::new(LoadReport::new(Format::Stl, Encoding::Ascii));
+    faces.reserve_faces(bytes.len() / 64);
     let mut polygon: Vec<u32> = Vec::new();
-    let mut polygons = 0;
 
     let expect = |ts: &mut TokenStream<'_>, word: &str| -> Result<(), IoError> {
         match ts.next_token(false) {
@@ -248,17 +253,15 @@ fn parse_ascii<T: Real>(bytes: &[u8], file: &str) -> Result<RawMesh<T>, IoError>
                 }
             }
             expect(&mut ts, "endfacet")?;
-            if push_polygon(&mut faces, &polygon) {
-                polygons += 1;
-            }
+            faces.push_polygon(&polygon);
         }
     }
-    if faces.is_empty() {
+    if faces.has_no_faces() {
         return Err(IoError::Empty {
             file: file.to_owned(),
         });
     }
-    Ok(welder.finish(faces, Encoding::Ascii, polygons))
+    Ok(welder.finish(faces, Encoding::Ascii))
 }
 
 /// A fast hasher for keys made of a few `u64` words (bit patterns of coordinates).
@@ -293,6 +296,8 @@ impl Hasher for WordHasher {
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[allow(unused_imports)]
+    use crate::io::RawMesh;
 
     const ASCII: &str = "solid t\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n   \
         vertex 0 1 0\n  endloop\n endfacet\n facet normal 0 0 1\n  outer loop\n   vertex 1 0 0\n   \

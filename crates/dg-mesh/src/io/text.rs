@@ -1,7 +1,7 @@
 //! Byte-level helpers shared by the text parsers: lines, tokens, numbers.
 
 /// Iterates over the lines of a byte buffer with their 1-based numbers, without the line
-/// terminator (`\n` or `\r\n`; a lone `\r` is kept as ordinary whitespace).
+/// terminator (`\n`, `\r\n` or a lone `\r`, the old Mac line end).
 pub(crate) struct Lines<'a> {
     rest: &'a [u8],
     line: usize,
@@ -24,11 +24,13 @@ impl<'a> Iterator for Lines<'a> {
         if self.rest.is_empty() {
             return None;
         }
-        let (line, advance) = match self.rest.iter().position(|&b| b == b'\n') {
+        let (line, advance) = match self.rest.iter().position(|&b| b == b'\n' || b == b'\r') {
+            Some(end) if self.rest[end] == b'\r' && self.rest.get(end + 1) == Some(&b'\n') => {
+                (&self.rest[..end], end + 2)
+            }
             Some(end) => (&self.rest[..end], end + 1),
             None => (self.rest, self.rest.len()),
         };
-        let line = line.strip_suffix(b"\r").unwrap_or(line);
         self.rest = &self.rest[advance..];
         let number = self.line;
         self.line += 1;
@@ -58,6 +60,49 @@ pub(crate) fn is_blank(line: &[u8]) -> bool {
 /// The bytes without a leading UTF-8 byte-order mark (some editors write one into text files).
 pub(crate) fn strip_bom(bytes: &[u8]) -> &[u8] {
     bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes)
+}
+
+/// Refuses what is not a text file, with a message that says what it is: UTF-16 (a byte-order
+/// mark `FF FE` / `FE FF`, or NUL bytes in every other position) or binary data (a NUL byte, or
+/// more than 1% control characters other than tab, line ends, form feed and `^Z`, in the first
+/// 64 KiB). Non-UTF-8 bytes alone are accepted (Latin-1 comments are common).
+pub(crate) fn check_text(bytes: &[u8], file: &str) -> Result<(), super::IoError> {
+    let head = &bytes[..bytes.len().min(1 << 16)];
+    let refuse = |found: String| super::IoError::Malformed {
+        file: file.to_owned(),
+        at: super::Location::Line(1),
+        expected: "a text file (ASCII or UTF-8)".to_owned(),
+        found,
+    };
+    let utf16_bom = head.starts_with(b"\xFF\xFE") || head.starts_with(b"\xFE\xFF");
+    let pairs = head.len() / 2;
+    let odd_nul = head
+        .chunks_exact(2)
+        .filter(|p| p[1] == 0 && p[0] != 0)
+        .count();
+    let even_nul = head
+        .chunks_exact(2)
+        .filter(|p| p[0] == 0 && p[1] != 0)
+        .count();
+    if utf16_bom || (pairs >= 2 && (odd_nul.max(even_nul)) * 10 >= pairs * 9) {
+        return Err(refuse(
+            "UTF-16 encoded text (save the file as UTF-8 or ASCII)".to_owned(),
+        ));
+    }
+    if let Some(offset) = head.iter().position(|&b| b == 0) {
+        return Err(refuse(format!(
+            "binary data (a NUL byte at offset {offset})"
+        )));
+    }
+    let control = |b: &u8| (*b < 0x20 && !b"\t\n\r\x0b\x0c\x1a".contains(b)) || *b == 0x7f;
+    let n_control = head.iter().filter(|b| control(b)).count();
+    if n_control * 100 > head.len() {
+        let offset = head.iter().position(control).unwrap_or(0);
+        return Err(refuse(format!(
+            "binary data ({n_control} control bytes, the first at offset {offset})"
+        )));
+    }
+    Ok(())
 }
 
 /// Parses a decimal floating-point number (Rust's correctly rounded parser: `1.5`, `-2e-3`,
@@ -128,14 +173,14 @@ impl<'a> TokenStream<'a> {
     /// Skips whitespace (counting newlines) and, when `comments` is set, `#` comments.
     fn skip_space(&mut self, comments: bool) {
         while let Some(&b) = self.bytes.get(self.pos) {
-            if b == b'\n' {
+            if b == b'\n' || (b == b'\r' && self.bytes.get(self.pos + 1) != Some(&b'\n')) {
                 self.line += 1;
                 self.pos += 1;
             } else if b.is_ascii_whitespace() {
                 self.pos += 1;
             } else if comments && b == b'#' {
                 while let Some(&c) = self.bytes.get(self.pos) {
-                    if c == b'\n' {
+                    if c == b'\n' || c == b'\r' {
                         break;
                     }
                     self.pos += 1;
@@ -165,7 +210,7 @@ impl<'a> TokenStream<'a> {
     /// Skips the rest of the current line (not the newline itself).
     pub(crate) fn skip_line(&mut self) {
         while let Some(&b) = self.bytes.get(self.pos) {
-            if b == b'\n' {
+            if b == b'\n' || b == b'\r' {
                 break;
             }
             self.pos += 1;
@@ -183,7 +228,15 @@ mod tests {
     use super::*;
 
     #[test]
-    fn lines_strip_crlf_and_number_from_one() {
+    fn lines_end_at_lf_crlf_or_cr_and_number_from_one() {
+        let cr: Vec<_> = Lines::new(b"a\rb\r\rc", 1).collect();
+        assert_eq!(cr.len(), 4);
+        assert_eq!(cr[3], (4, &b"c"[..]));
+        let mut ts = TokenStream::new(b"a\rb\r\nc", 1);
+        let got: Vec<_> = std::iter::from_fn(|| ts.next_token(true))
+            .map(|t| t.0)
+            .collect();
+        assert_eq!(got, vec![1, 2, 3]);
         let lines: Vec<_> = Lines::new(b"a\r\nb\n\nc", 1).collect();
         assert_eq!(
             lines,
@@ -194,6 +247,20 @@ mod tests {
                 (4, &b"c"[..])
             ]
         );
+    }
+
+    #[test]
+    fn text_check_names_utf16_and_binary() {
+        let utf16: Vec<u8> = "v 0 0 0\n"
+            .encode_utf16()
+            .flat_map(u16::to_le_bytes)
+            .collect();
+        let msg = check_text(&utf16, "a.obj").unwrap_err().to_string();
+        assert!(msg.contains("UTF-16"), "{msg}");
+        let msg = check_text(b"v 0\x00 0", "a.obj").unwrap_err().to_string();
+        assert!(msg.contains("binary data"), "{msg}");
+        assert!(check_text("v 0 0 0 # caf\u{e9}\r\n".as_bytes(), "a.obj").is_ok());
+        assert!(check_text(b"# \xe9t\xe9 (Latin-1)\n", "a.obj").is_ok());
     }
 
     #[test]

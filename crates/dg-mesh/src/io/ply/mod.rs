@@ -12,5 +12,5 @@ mod header;
 mod read;
 mod write;
 
-pub(crate) use read::parse;
+pub(crate) use read::parse_soup;
 pub(crate) use write::write;

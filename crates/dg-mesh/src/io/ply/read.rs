@@ -2,13 +2,14 @@
 
 use dg_core::Real;
 
+use super::super::common::Parsed;
 use super::super::common::{
-    MAX_VERTICES, capped_capacity, check_index, make_vertex, malformed, push_polygon,
-    too_many_vertices, trailing, truncated,
+    MAX_VERTICES, capped_capacity, check_index, make_vertex, malformed, too_many_vertices,
+    trailing, truncated,
 };
 use super::super::error::{IoError, Location};
 use super::super::text::{TokenStream, parse_f32, parse_f64, parse_i64};
-use super::super::{Encoding, Format, LoadReport, RawMesh, VertexProperty};
+use super::super::{Encoding, Format, LoadReport, VertexProperty};
 use super::header::{Element, Header, Property, Scalar, parse_header};
 
 /// Why a value could not be read from the body.
@@ -207,11 +208,20 @@ enum Role {
 }
 
 /// Parses a PLY file held in memory.
-pub(crate) fn parse<T: Real>(bytes: &[u8], file: &str) -> Result<RawMesh<T>, IoError> {
+#[cfg(test)]
+pub(crate) fn parse<T: Real>(bytes: &[u8], file: &str) -> Result<crate::io::RawMesh<T>, IoError> {
+    parse_soup(bytes, file)?.into_raw(file)
+}
+
+/// Parses into polygons.
+pub(crate) fn parse_soup<T: Real>(bytes: &[u8], file: &str) -> Result<Parsed<T>, IoError> {
     if bytes.iter().all(|b| b.is_ascii_whitespace()) {
         return Err(IoError::Empty {
             file: file.to_owned(),
         });
+    }
+    if !bytes.starts_with(b"ply") {
+        super::super::text::check_text(bytes, file)?;
     }
     let header = parse_header(bytes, file)?;
     let body = &bytes[header.body_start..];
@@ -362,7 +372,7 @@ fn read_body<T: Real, B: Body>(
     header: &Header,
     mut body: B,
     file: &str,
-) -> Result<RawMesh<T>, IoError> {
+) -> Result<Parsed<T>, IoError> {
     let mut report = LoadReport::new(Format::Ply, header.encoding);
     let (plans, column_names) = plan(header, &mut report, file)?;
     let n_vertices = header
@@ -380,7 +390,7 @@ fn read_body<T: Real, B: Body>(
     }
     let n_vertices = n_vertices as usize;
 
-    let mut mesh = RawMesh::new(report);
+    let mut mesh = Parsed::new(report);
     let mut columns: Vec<Vec<f64>> = vec![Vec::new(); column_names.len()];
     let mut polygon: Vec<u32> = Vec::new();
 
@@ -426,7 +436,7 @@ fn read_body<T: Real, B: Body>(
                     c.reserve(capacity);
                 }
             }
-            "face" => mesh.faces.reserve(capacity),
+            "face" => mesh.reserve_faces(capacity),
             _ => {}
         }
 
@@ -466,9 +476,7 @@ fn read_body<T: Real, B: Body>(
                             let at = || body.location(&element.name, index);
                             polygon.push(check_index(i, i, n_vertices, file, at)?);
                         }
-                        if push_polygon(&mut mesh.faces, &polygon) {
-                            mesh.report.polygons_triangulated += 1;
-                        }
+                        mesh.push_polygon(&polygon);
                     }
                     (Property::List { count, item, .. }, _) => {
                         let k = body.integer(*count).map_err(|e| error(&body, index, e))?;
@@ -529,6 +537,8 @@ fn min_instance_size<B: Body>(element: &Element) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[allow(unused_imports)]
+    use crate::io::RawMesh;
 
     const ASCII: &str = "ply\nformat ascii 1.0\ncomment c\nelement vertex 4\nproperty float x\nproperty float y\n\
         property float z\nproperty uchar red\nproperty double quality\nproperty list uchar float nope\n\
