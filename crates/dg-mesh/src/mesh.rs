@@ -67,6 +67,8 @@ impl MeshReport {
     }
 
     fn compute<T: Real>(positions: &[Vector3<T>], faces: &[[u32; 3]], topo: &Topology) -> Self {
+        // Edges are divided by their largest component first: the squared lengths and the cross
+        // product then neither underflow nor overflow (scale-invariant down to 1e±300 in f64).
         let four_eps = epsilon::<T>() * lit(4.0);
         let sin_threshold: T = lit(NEAR_DEGENERATE_ANGLE_DEGREES.to_radians().sin());
         // Per face: 0 = fine, 1 = zero area, 2 = near degenerate; and sin of the smallest angle.
@@ -74,9 +76,10 @@ impl MeshReport {
             .par_iter()
             .map(|f| {
                 let [a, b, c] = f.map(|i| positions[i as usize]);
-                let mut l = [(b - a).norm(), (c - b).norm(), (a - c).norm()];
+                let (e1, e2, _) = scaled_edges(a, b, c);
+                let mut l = [e1.norm(), (e2 - e1).norm(), e2.norm()];
                 l.sort_unstable_by(|x, y| x.partial_cmp(y).unwrap_or(std::cmp::Ordering::Equal));
-                let cross = (b - a).cross(&(c - a)).norm();
+                let cross = e1.cross(&e2).norm();
                 if cross <= four_eps * l[2] * l[2] {
                     (1, T::zero())
                 } else {
@@ -131,6 +134,23 @@ impl MeshReport {
             min_angle_degrees,
         }
     }
+}
+
+/// The edges `b − a` and `c − a` divided by `s`, their largest absolute component (1 when it is
+/// zero), and `s`: products of the scaled edges cannot overflow or underflow.
+fn scaled_edges<T: Real>(
+    a: Vector3<T>,
+    b: Vector3<T>,
+    c: Vector3<T>,
+) -> (Vector3<T>, Vector3<T>, T) {
+    let (e1, e2) = (b - a, c - a);
+    let s = e1.amax().max(e2.amax());
+    let s = if s > T::zero() && s.is_finite() {
+        s
+    } else {
+        T::one()
+    };
+    (e1 / s, e2 / s, s)
 }
 
 fn check_positions<T: Real>(positions: &[Vector3<T>]) -> Result<(), MeshError> {
@@ -331,7 +351,8 @@ impl<T: Real> TriMesh<T> {
     /// If `f` is not a face of the mesh.
     pub fn try_face_normal(&self, f: FaceId) -> Result<Vector3<T>, MeshError> {
         let [a, b, c] = self.face_positions(f);
-        let n = (b - a).cross(&(c - a));
+        let (e1, e2, _) = scaled_edges(a, b, c);
+        let n = e1.cross(&e2);
         let len = n.norm();
         let unit = n / len;
         if len > T::zero() && unit.iter().all(|x| x.is_finite()) {
@@ -341,13 +362,15 @@ impl<T: Real> TriMesh<T> {
         }
     }
 
-    /// Area `|(b−a)×(c−a)| / 2` of face `f`.
+    /// Area `|(b−a)×(c−a)| / 2` of face `f` (computed on scaled edges, so it neither
+    /// underflows nor overflows while the area itself is representable).
     ///
     /// # Panics
     /// If `f` is not a face of the mesh.
     pub fn face_area(&self, f: FaceId) -> T {
         let [a, b, c] = self.face_positions(f);
-        (b - a).cross(&(c - a)).norm() * lit(0.5)
+        let (e1, e2, s) = scaled_edges(a, b, c);
+        e1.cross(&e2).norm() * lit(0.5) * s * s
     }
 
     /// Total surface area.

@@ -7,6 +7,7 @@ mod intrinsic;
 mod io;
 mod polar;
 mod properties;
+mod repair;
 mod stencil;
 mod surface_point;
 mod topology;

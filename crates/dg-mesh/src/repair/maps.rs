@@ -178,8 +178,8 @@ impl RepairMaps {
         })
     }
 
-    /// Per-input-vertex values carried to the mesh vertices: each mesh vertex gets the mean of
-    /// the values of its welded class (split copies get the same value); classes whose values
+    /// Per-input-vertex values carried to the mesh vertices: each mesh vertex gets the value of
+    /// its welded class (the mean when the welded input vertices disagree) (split copies get the same value); classes whose values
     /// differ are listed in [`MeshValues::disagreeing`].
     ///
     /// # Errors
@@ -213,9 +213,12 @@ impl RepairMaps {
         let mut disagreeing = Vec::new();
         for (m, &i) in self.mesh_to_input.iter().enumerate() {
             let c = self.class_of_input[i as usize] as usize;
-            out.push(sum[c] / from_usize::<T>(count[c]));
             if differ[c] {
+                out.push(sum[c] / from_usize::<T>(count[c]));
                 disagreeing.push(VertexId(m as u32));
+            } else {
+                // Equal values are passed on exactly (a mean could round).
+                out.push(first[c].unwrap_or_else(T::zero));
             }
         }
         Ok(MeshValues {

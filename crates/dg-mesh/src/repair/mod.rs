@@ -5,7 +5,8 @@
 //! 1. **Check** (before any numeric work): at least one polygon, every polygon with ≥ 3
 //!    corners and indices in range, every coordinate finite, sizes addressable by `u32`.
 //! 2. **Triangulate** each polygon inside itself: a triangle is kept; a convex polygon is fanned
-//!    from a strictly convex corner (`O(n)`, any size); a non-convex one is ear-clipped in the
+//!    from a strictly convex corner (`O(n)`, any size; above 32 corners a zig-zag strip, so that
+//!    no vertex gets a huge valence); a non-convex one is ear-clipped in the
 //!    plane of its Newell normal (`O(n·r)`, `r` reflex corners), refused above
 //!    [`RepairOptions::max_ear_clipping_corners`] ([`RepairError::PolygonTooLarge`]). The
 //!    triangles keep the polygon's orientation and cover exactly its area.

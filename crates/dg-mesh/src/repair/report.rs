@@ -24,7 +24,7 @@ impl fmt::Display for Element {
         match self {
             Element::Vertex(v) => write!(f, "vertex {v}"),
             Element::Polygon(p) => write!(f, "polygon {p}"),
-            Element::Triangle(t) => write!(f, "face {t}"),
+            Element::Triangle(t) => write!(f, "triangle {t}"),
             Element::Edge([a, b]) => write!(f, "edge {a}–{b}"),
         }
     }

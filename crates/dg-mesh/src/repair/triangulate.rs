@@ -3,7 +3,8 @@
 //! The polygon is projected to the plane of its Newell normal (coordinates relative to its
 //! first corner and divided by its extent, so the tests are scale-invariant). A polygon is
 //! convex when every corner turns left (or goes straight) and the turning sums to one full
-//! turn; it is then fanned from a strictly convex corner in `O(n)`. Otherwise it is ear-clipped
+//! turn; it is then fanned from a strictly convex corner in `O(n)` (above
+//! [`MAX_FAN_CORNERS`] corners: a zig-zag strip of bounded valence instead). Otherwise it is ear-clipped
 //! in `O(n · r)` (`r` reflex corners), refused above a size limit. A polygon whose corners are
 //! all collinear (zero Newell normal) is fanned.
 
@@ -114,10 +115,32 @@ pub(crate) fn triangulate(
     Ok(Method::EarClipped)
 }
 
+/// Polygons with up to this many corners are fanned from one corner; larger convex polygons
+/// are cut in a zig-zag strip (every vertex on at most four triangles), so that a huge polygon
+/// does not create a vertex of huge valence.
+pub(crate) const MAX_FAN_CORNERS: usize = 32;
+
 fn fan(poly: &[u32], apex: usize, out: &mut Vec<[u32; 3]>) {
     let n = poly.len();
-    for k in 1..n - 1 {
-        out.push([poly[apex], poly[(apex + k) % n], poly[(apex + k + 1) % n]]);
+    let at = |k: usize| poly[(apex + k) % n];
+    if n <= MAX_FAN_CORNERS {
+        for k in 1..n - 1 {
+            out.push([at(0), at(k), at(k + 1)]);
+        }
+        return;
+    }
+    // Zig-zag between the two chains from the apex: (l, l+1, r), (l, r−1, r), …
+    let (mut l, mut r) = (0usize, n - 1);
+    let mut left = true;
+    while r - l >= 2 {
+        if left {
+            out.push([at(l), at(l + 1), at(r)]);
+            l += 1;
+        } else {
+            out.push([at(l), at(r - 1), at(r)]);
+            r -= 1;
+        }
+        left = !left;
     }
 }
 
@@ -272,5 +295,21 @@ mod tests {
         let mut out = Vec::new();
         assert_eq!(triangulate(&p, &poly, 10, &mut out).unwrap(), Method::Fan);
         assert_eq!(out.len(), n - 2);
+        // The strip covers the disk exactly, counter-clockwise, with valence at most 4.
+        let total: f64 = area(&p, &out);
+        let exact = 0.5 * n as f64 * (std::f64::consts::TAU / n as f64).sin();
+        assert!((total - exact).abs() < 1e-12);
+        assert!(out.iter().all(|t| area(&p, &[*t]) > 0.0));
+        let mut valence = vec![0; n];
+        for t in &out {
+            for &i in t {
+                valence[i as usize] += 1;
+            }
+        }
+        assert!(
+            valence.iter().all(|&v| (1..=4).contains(&v)),
+            "{:?}",
+            (valence.iter().min(), valence.iter().max())
+        );
     }
 }
