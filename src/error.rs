@@ -12,6 +12,10 @@ pub enum SurfaceError {
     /// Reading the mesh file failed.
     #[error(transparent)]
     Io(#[from] dg_mesh::io::IoError),
+    /// The input could not be repaired into a manifold mesh (or, in strict mode, needed
+    /// repair); also a point on an input face that repair dropped.
+    #[error(transparent)]
+    Repair(#[from] dg_mesh::repair::RepairError),
     /// The input does not describe a valid triangle mesh.
     #[error(transparent)]
     Mesh(#[from] dg_mesh::MeshError),
@@ -41,6 +45,12 @@ pub enum SurfaceError {
         vertex: usize,
         /// Input vertices of the surface.
         n_vertices: usize,
+    },
+    /// An input vertex that no face uses (there is no surface there).
+    #[error("vertex {vertex} is on no face")]
+    VertexNotOnSurface {
+        /// The input vertex.
+        vertex: usize,
     },
     /// A face index is not a face of the input.
     #[error("face {face} is out of range (the surface has {n_faces} faces)")]

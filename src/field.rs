@@ -12,6 +12,7 @@ use crate::surface::{Surface, array3};
 pub struct Field<T: Real> {
     surface: u64,
     values: Vec<T>,
+    disagreeing: Vec<usize>,
     patches: Vec<PolynomialField<T>>,
 }
 
@@ -19,6 +20,12 @@ impl<T: Real> Field<T> {
     /// The values the field was fitted to, one per input vertex.
     pub fn values(&self) -> &[T] {
         &self.values
+    }
+
+    /// Input vertices welded to others whose values differ (the field takes their mean
+    /// there), increasing by mesh vertex.
+    pub fn disagreeing_vertices(&self) -> &[usize] {
+        &self.disagreeing
     }
 
     /// The fitted polynomial at every mesh vertex (for the crates underneath, e.g.
@@ -106,10 +113,11 @@ impl<T: Real> Surface<T> {
     /// # Errors
     /// [`SurfaceError::LengthMismatch`] unless there is one value per input vertex.
     pub fn field(&self, values: &[T]) -> Result<Field<T>, SurfaceError> {
-        let on_mesh = self.input().values_to_mesh(values, "field values")?;
+        let (on_mesh, disagreeing) = self.input().values_to_mesh(values, "field values")?;
         Ok(Field {
             surface: self.id(),
             values: values.to_vec(),
+            disagreeing,
             patches: self.fit().fit_field(&on_mesh)?,
         })
     }
@@ -149,7 +157,7 @@ impl<T: Real> Surface<T> {
         if field.surface != self.id() {
             return Err(SurfaceError::ForeignField);
         }
-        let on_mesh = self.input().values_to_mesh(&field.values, "field values")?;
+        let (on_mesh, _) = self.input().values_to_mesh(&field.values, "field values")?;
         let rows: Vec<Option<FieldOperators<T>>> = self
             .fit()
             .vertex_field_operators(&on_mesh)?

@@ -2,8 +2,10 @@
 //! the surface computes on. Every public answer of [`Surface`](crate::Surface) is in the
 //! input's indexing; this is the one place that translates.
 
-use dg_core::Real;
+use dg_core::{Real, from_usize};
+use dg_mesh::repair::RepairMaps;
 use dg_mesh::{FaceId, SurfacePoint, TriMesh, VertexId};
+use mesh_fit::sprs::{CsMat, TriMat};
 
 use crate::error::SurfaceError;
 use crate::points::FacePoint;
@@ -13,6 +15,8 @@ use crate::points::FacePoint;
 pub(crate) enum InputMap {
     /// The mesh is the input (same vertices and faces, same order).
     Identity { n_vertices: usize, n_faces: usize },
+    /// The mesh is the repaired input.
+    Repaired(Box<RepairMaps>),
 }
 
 impl InputMap {
@@ -27,6 +31,7 @@ impl InputMap {
     pub(crate) fn n_vertices(&self) -> usize {
         match self {
             Self::Identity { n_vertices, .. } => *n_vertices,
+            Self::Repaired(maps) => maps.n_input_vertices(),
         }
     }
 
@@ -34,6 +39,7 @@ impl InputMap {
     pub(crate) fn n_faces(&self) -> usize {
         match self {
             Self::Identity { n_faces, .. } => *n_faces,
+            Self::Repaired(maps) => maps.n_input_triangles(),
         }
     }
 
@@ -48,6 +54,9 @@ impl InputMap {
         }
         match self {
             Self::Identity { .. } => Ok(VertexId(v as u32)),
+            Self::Repaired(maps) => maps
+                .mesh_vertex(v)
+                .ok_or(SurfaceError::VertexNotOnSurface { vertex: v }),
         }
     }
 
@@ -65,19 +74,23 @@ impl InputMap {
                 n_faces,
             });
         }
-        match self {
-            Self::Identity { .. } => {
-                Ok(SurfacePoint::try_new(mesh, FaceId(p.face as u32), p.bary)?)
-            }
-        }
+        let on_mesh = match self {
+            Self::Identity { .. } => SurfacePoint {
+                face: FaceId(p.face as u32),
+                bary: p.bary,
+            },
+            Self::Repaired(maps) => maps.point_to_mesh(p.face, p.bary)?,
+        };
+        Ok(SurfacePoint::try_new(mesh, on_mesh.face, on_mesh.bary)?)
     }
 
-    /// Per-vertex input values as per-mesh-vertex values.
+    /// Per-vertex input values as per-mesh-vertex values (welded duplicates that disagree:
+    /// their mean), with the input vertices whose welded duplicates disagreed.
     pub(crate) fn values_to_mesh<T: Real>(
         &self,
         values: &[T],
         what: &'static str,
-    ) -> Result<Vec<T>, SurfaceError> {
+    ) -> Result<(Vec<T>, Vec<usize>), SurfaceError> {
         if values.len() != self.n_vertices() {
             return Err(SurfaceError::LengthMismatch {
                 what,
@@ -86,15 +99,73 @@ impl InputMap {
             });
         }
         match self {
-            Self::Identity { .. } => Ok(values.to_vec()),
+            Self::Identity { .. } => Ok((values.to_vec(), Vec::new())),
+            Self::Repaired(maps) => {
+                let on_mesh = maps.values_to_mesh(values)?;
+                let disagreeing = on_mesh
+                    .disagreeing
+                    .iter()
+                    .map(|&v| maps.input_vertex(v))
+                    .collect();
+                Ok((on_mesh.values, disagreeing))
+            }
         }
     }
 
     /// Per-mesh-vertex results as one row per input vertex (`missing` where an input vertex
     /// has no mesh vertex).
-    pub(crate) fn rows_to_input<U: Clone>(&self, rows: Vec<U>, _missing: U) -> Vec<U> {
+    /// Welded duplicates get the row of their common vertex, a split (non-manifold) vertex the
+    /// row of its primary copy ([`RepairMaps::values_to_input`]).
+    pub(crate) fn rows_to_input<U: Clone>(&self, rows: Vec<U>, missing: U) -> Vec<U> {
         match self {
             Self::Identity { .. } => rows,
+            Self::Repaired(maps) => (0..maps.n_input_vertices())
+                .map(|i| match maps.mesh_vertex(i) {
+                    Some(m) => rows[m.index()].clone(),
+                    None => missing.clone(),
+                })
+                .collect(),
         }
+    }
+
+    /// A matrix over the mesh vertices (`k` rows per mesh vertex, one column per mesh vertex)
+    /// as one over the input vertices: the rows of each input vertex's mesh vertex (zero for
+    /// an input vertex on no face), and columns that read input values as
+    /// [`values_to_mesh`](Self::values_to_mesh) does (the mean over welded duplicates).
+    pub(crate) fn matrix_to_input<T: Real>(&self, m: CsMat<T>, k: usize) -> CsMat<T> {
+        let Self::Repaired(maps) = self else {
+            return m;
+        };
+        let n_in = maps.n_input_vertices();
+        // Input vertices sharing one primary mesh vertex are one welded class.
+        let mut class: Vec<Vec<usize>> = vec![Vec::new(); maps.n_mesh_vertices()];
+        for i in 0..n_in {
+            if let Some(v) = maps.mesh_vertex(i) {
+                class[v.index()].push(i);
+            }
+        }
+        let members = |mesh_vertex: usize| {
+            let primary = maps.mesh_vertex(maps.input_vertex(VertexId(mesh_vertex as u32)));
+            primary.map_or(&[][..], |p| class[p.index()].as_slice())
+        };
+        let mut out = TriMat::new((k * n_in, n_in));
+        for i in 0..n_in {
+            let Some(v) = maps.mesh_vertex(i) else {
+                continue;
+            };
+            for r in 0..k {
+                let Some(row) = m.outer_view(k * v.index() + r) else {
+                    continue;
+                };
+                for (j, &a) in row.iter() {
+                    let cols = members(j);
+                    let w = a / from_usize::<T>(cols.len().max(1));
+                    for &c in cols {
+                        out.add_triplet(k * i + r, c, w);
+                    }
+                }
+            }
+        }
+        out.to_csr()
     }
 }

@@ -1,4 +1,6 @@
-//! The sparse matrices of the fit, over the input vertices.
+//! The sparse matrices of the fit, over the input vertices: the rows of each input vertex
+//! (zero, and listed as undefined, for one on no face), columns reading one value per input
+//! vertex.
 
 use dg_core::Real;
 use mesh_fit::SparseOperator;
@@ -10,17 +12,37 @@ impl<T: Real> Surface<T> {
     /// The `k·n × n` fitting matrix: rows `k·i .. k·(i+1)` map vertex values to the `k`
     /// coefficients of the fitted field at vertex `i` (`k` = [`mesh_fit::MeshFit::n_coefficients`]).
     pub fn fitting_matrix(&self) -> CsMat<T> {
-        self.fit().fitting_matrix()
+        let k = self.fit().n_coefficients();
+        self.input().matrix_to_input(self.fit().fitting_matrix(), k)
     }
 
     /// The `3n × n` gradient operator at the vertices (rows `3i .. 3i+3`: the world-space
     /// gradient at vertex `i`).
     pub fn gradient_matrix(&self) -> SparseOperator<T> {
-        self.fit().gradient_matrix()
+        self.operator_to_input(self.fit().gradient_matrix(), 3)
     }
 
     /// The `n × n` Laplace–Beltrami operator at the vertices (not symmetric).
     pub fn laplacian_matrix(&self) -> SparseOperator<T> {
-        self.fit().laplacian_matrix()
+        self.operator_to_input(self.fit().laplacian_matrix(), 1)
+    }
+
+    fn operator_to_input(&self, op: SparseOperator<T>, k: usize) -> SparseOperator<T> {
+        let undefined: Vec<usize> = op.undefined.iter().map(|v| v.index()).collect();
+        let mut per_input = vec![false; self.mesh().n_vertices()];
+        for &v in &undefined {
+            per_input[v] = true;
+        }
+        let undefined = self
+            .input()
+            .rows_to_input(per_input, true)
+            .iter()
+            .enumerate()
+            .filter_map(|(i, &u)| u.then_some(dg_mesh::VertexId(i as u32)))
+            .collect();
+        SparseOperator {
+            matrix: self.input().matrix_to_input(op.matrix, k),
+            undefined,
+        }
     }
 }

@@ -1,6 +1,7 @@
 //! How a [`Surface`](crate::Surface) is fitted and evaluated.
 
 use dg_core::Parallelism;
+use dg_mesh::repair::RepairOptions;
 use mesh_blend::Method;
 use mesh_fit::{FitOptions, FitPreset};
 
@@ -14,6 +15,10 @@ use mesh_fit::{FitOptions, FitPreset};
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
 pub struct SurfaceOptions {
+    /// How arrays and files are repaired into a manifold mesh (default: exact welding, every
+    /// repair allowed; [`RepairOptions::strict`] refuses instead). Not used by
+    /// [`Surface::from_mesh`](crate::Surface::from_mesh), whose mesh is valid already.
+    pub repair: RepairOptions,
     /// The vertex fits (default: the `jet4` preset). Their own parallelism is replaced by
     /// [`parallelism`](Self::parallelism).
     pub fit: FitOptions,
@@ -24,9 +29,10 @@ pub struct SurfaceOptions {
 }
 
 impl Default for SurfaceOptions {
-    /// The `jet4` fit, the blended (smooth) operators, in parallel.
+    /// Repair with exact welding, the `jet4` fit, the blended (smooth) operators, in parallel.
     fn default() -> Self {
         Self {
+            repair: RepairOptions::default(),
             fit: FitOptions::default(),
             method: Method::Smooth,
             parallelism: Parallelism::Rayon,
@@ -35,6 +41,13 @@ impl Default for SurfaceOptions {
 }
 
 impl SurfaceOptions {
+    /// Repairs arrays and files with these options.
+    #[must_use]
+    pub fn with_repair(mut self, repair: RepairOptions) -> Self {
+        self.repair = repair;
+        self
+    }
+
     /// Fits with a named preset (`jet4` by default; [`FitPreset::ALL`] lists them, and
     /// `"quadric".parse::<FitPreset>()` reads a name).
     #[must_use]

@@ -4,6 +4,7 @@ use std::path::Path;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use dg_core::{Real, Vector3};
+use dg_mesh::repair::{PolygonSoup, RepairMaps, RepairReport};
 use dg_mesh::{SurfacePoint, TriMesh};
 use mesh_blend::{FaceCorners, SurfaceEvaluator};
 use mesh_fit::MeshFit;
@@ -16,8 +17,12 @@ use crate::points::FacePoint;
 /// A triangle mesh fitted once and ready to answer: curvature at vertices and at any point,
 /// fields and their operators, geodesic distances, sparse operator matrices.
 ///
-/// It owns everything it needs, so a function can build one and return it. Every answer is
-/// in the input's indexing: one row per input vertex, faces as the input listed them.
+/// It owns everything it needs, so a function can build one and return it. Arrays and files
+/// are repaired first (welding, triangulating polygons inside themselves, dropping degenerate
+/// and duplicate faces, orienting, splitting non-manifold vertices: `dg_mesh::repair`), and
+/// every answer is in the input's indexing: one row per input vertex (welded duplicates get
+/// the row of their common vertex, a split vertex the row of its primary copy, a vertex on no
+/// face a NaN row), faces as the input listed them (polygons as their triangles, in order).
 ///
 /// ```
 /// use nearly_smooth::{FacePoint, Surface, SurfaceOptions};
@@ -37,6 +42,7 @@ pub struct Surface<T: Real> {
     fit: MeshFit<T>,
     corners: FaceCorners<T>,
     input: InputMap,
+    report: Option<RepairReport>,
     options: SurfaceOptions,
     id: u64,
 }
@@ -52,14 +58,30 @@ impl<T: Real> Surface<T> {
     /// table cannot be built.
     pub fn from_mesh(mesh: TriMesh<T>, options: &SurfaceOptions) -> Result<Self, SurfaceError> {
         let input = InputMap::identity(&mesh);
-        Self::fitted(mesh, input, options)
+        Self::fitted(mesh, input, None, options)
     }
 
-    /// Builds the mesh from plain arrays (any integer index type) and fits it.
+    /// Repairs a polygon soup and fits the result.
     ///
     /// # Errors
-    /// [`SurfaceError::Mesh`] if the arrays are not a valid manifold triangle mesh (indices
-    /// out of range or negative, non-finite coordinates, …); as [`Surface::from_mesh`].
+    /// [`SurfaceError::Repair`] if the soup cannot be repaired (or needs repair in strict
+    /// mode); as [`Surface::from_mesh`].
+    pub fn from_soup(soup: PolygonSoup<T>, options: &SurfaceOptions) -> Result<Self, SurfaceError> {
+        let repaired = dg_mesh::repair::repair(soup, &options.repair)?;
+        Self::fitted(
+            repaired.mesh,
+            InputMap::Repaired(Box::new(repaired.maps)),
+            Some(repaired.report),
+            options,
+        )
+    }
+
+    /// Builds a mesh from plain arrays (any integer index type), repairs and fits it.
+    ///
+    /// # Errors
+    /// [`SurfaceError::BadIndex`] for a negative or huge index; [`SurfaceError::Repair`] if
+    /// the arrays cannot be repaired (indices out of range, non-finite coordinates, nothing
+    /// but degenerate faces, …); as [`Surface::from_mesh`].
     pub fn from_arrays<I>(
         positions: &[[T; 3]],
         faces: &[[I; 3]],
@@ -85,21 +107,29 @@ impl<T: Real> Surface<T> {
             .iter()
             .map(|p| Vector3::new(p[0], p[1], p[2]))
             .collect();
-        Self::from_mesh(TriMesh::try_new(positions, faces)?, options)
+        Self::from_soup(PolygonSoup::from_triangles(positions, &faces), options)
     }
 
-    /// Reads a mesh file (OBJ, PLY, OFF or STL, by extension) and fits it.
+    /// Reads a mesh file (OBJ, PLY, OFF or STL, by extension), repairs and fits it.
     ///
     /// # Errors
-    /// [`SurfaceError::Io`] if the file cannot be read or parsed; as [`Surface::from_mesh`].
+    /// [`SurfaceError::Io`] if the file cannot be read, parsed or repaired; as
+    /// [`Surface::from_mesh`].
     pub fn open(path: impl AsRef<Path>, options: &SurfaceOptions) -> Result<Self, SurfaceError> {
-        let loaded = dg_mesh::io::read_mesh::<T>(path)?;
-        Self::from_mesh(loaded.mesh, options)
+        let file = dg_mesh::io::read_mesh_repaired::<T>(path, &options.repair)?;
+        let repaired = file.repaired;
+        Self::fitted(
+            repaired.mesh,
+            InputMap::Repaired(Box::new(repaired.maps)),
+            Some(repaired.report),
+            options,
+        )
     }
 
     fn fitted(
         mesh: TriMesh<T>,
         input: InputMap,
+        report: Option<RepairReport>,
         options: &SurfaceOptions,
     ) -> Result<Self, SurfaceError> {
         let fit = mesh_fit::fit_mesh_with(&mesh, &options.fit_options())?;
@@ -109,6 +139,7 @@ impl<T: Real> Surface<T> {
             fit,
             corners,
             input,
+            report,
             options: *options,
             id: NEXT_ID.fetch_add(1, Ordering::Relaxed),
         })
@@ -122,6 +153,21 @@ impl<T: Real> Surface<T> {
     /// The vertex fits (patches, per-vertex reports, fallbacks).
     pub fn fit(&self) -> &MeshFit<T> {
         &self.fit
+    }
+
+    /// What repair did to the input (`None` for [`Surface::from_mesh`]; empty when the input
+    /// was a valid manifold mesh already).
+    pub fn repair_report(&self) -> Option<&RepairReport> {
+        self.report.as_ref()
+    }
+
+    /// The maps between the input and [`Surface::mesh`] (`None` for [`Surface::from_mesh`],
+    /// where they are the identity).
+    pub fn repair_maps(&self) -> Option<&RepairMaps> {
+        match &self.input {
+            InputMap::Identity { .. } => None,
+            InputMap::Repaired(maps) => Some(maps),
+        }
     }
 
     /// The options the surface was built with.

@@ -4,3 +4,4 @@ mod distance_field;
 mod file_round_trip;
 mod reconstruction;
 mod surface;
+mod surface_repair;

@@ -214,7 +214,7 @@ fn bad_input_gives_errors() {
     out_of_range[0][2] = positions.len();
     assert!(matches!(
         Surface::from_arrays(&positions, &out_of_range, &options),
-        Err(SurfaceError::Mesh(_))
+        Err(SurfaceError::Repair(_))
     ));
     let mut nan = positions.clone();
     nan[2][0] = f64::NAN;
