@@ -1,12 +1,16 @@
 //! Irregular closed test surfaces: a sphere through random points and a high-valence bipyramid.
 
+#[cfg(feature = "rand")]
 use std::collections::HashMap;
 
+#[cfg(feature = "rand")]
 use super::delaunay::triangulate;
 use super::{build, count_in, positive};
 use crate::{MeshError, TriMesh};
 use dg_core::Real;
+#[cfg(feature = "rand")]
 use rand::{Rng, SeedableRng};
+#[cfg(feature = "rand")]
 use rand_chacha::ChaCha8Rng;
 
 /// A sphere of radius `radius` triangulated through `n_points` seeded uniformly random points:
@@ -30,6 +34,7 @@ use rand_chacha::ChaCha8Rng;
 /// assert!(m.positions().iter().all(|p| (p.norm() - 2.0).abs() < 1e-14));
 /// # Ok::<(), dg_mesh::MeshError>(())
 /// ```
+#[cfg(feature = "rand")]
 pub fn irregular_sphere<T: Real>(
     n_points: usize,
     seed: u64,
@@ -88,6 +93,7 @@ pub fn irregular_sphere<T: Real>(
 
 /// The rotation taking the unit vector `p` to `(0, 0, 1)` (identity-like at the pole, a
 /// half-turn about the x-axis at the south pole).
+#[cfg(feature = "rand")]
 fn rotation_to_north(p: [f64; 3]) -> impl Fn([f64; 3]) -> [f64; 3] {
     // Rodrigues with axis k = p × z / |p × z| and angle acos(p·z).
     let (c, k) = {

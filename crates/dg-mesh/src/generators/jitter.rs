@@ -1,7 +1,9 @@
 //! Seeded jitter within a surface, with fold repair.
 
 use crate::MeshError;
+#[cfg(feature = "rand")]
 use rand::{Rng, SeedableRng};
+#[cfg(feature = "rand")]
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
@@ -10,6 +12,8 @@ use rayon::prelude::*;
 /// `amplitude` is a fraction of the local vertex spacing (grid cell or edge length), in
 /// `[0, 0.45]`; each parameter coordinate of a vertex moves by a uniform random amount in
 /// `[−amplitude, amplitude]` cells. The same `(amplitude, seed)` always gives the same mesh.
+/// A non-zero amplitude needs the `rand` feature (on by default); without it the generators
+/// return [`MeshError::InvalidParameter`] for one.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Jitter {
     /// Displacement as a fraction of the local spacing, in `[0, 0.45]`.
@@ -47,6 +51,23 @@ impl Jitter {
     /// `n` pairs of uniform samples in `[−a, a]`.
     pub(crate) fn samples(&self, n: usize) -> Result<Vec<[f64; 2]>, MeshError> {
         let a = self.checked_amplitude()?;
+        if a == 0.0 {
+            return Ok(vec![[0.0; 2]; n]);
+        }
+        self.random_samples(a, n)
+    }
+
+    #[cfg(not(feature = "rand"))]
+    fn random_samples(&self, a: f64, _n: usize) -> Result<Vec<[f64; 2]>, MeshError> {
+        Err(MeshError::InvalidParameter {
+            name: "jitter.amplitude",
+            value: a,
+            expected: "0 (jitter needs the `rand` feature of dg-mesh)",
+        })
+    }
+
+    #[cfg(feature = "rand")]
+    fn random_samples(&self, a: f64, n: usize) -> Result<Vec<[f64; 2]>, MeshError> {
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
         Ok((0..n)
             .map(|_| {

@@ -39,6 +39,7 @@
 //! # Ok::<(), dg_mesh::MeshError>(())
 //! ```
 
+#[cfg(feature = "rand")]
 mod delaunay;
 mod grid;
 mod irregular;
@@ -46,11 +47,14 @@ mod jitter;
 mod loop_subdivision;
 mod sphere;
 
+#[cfg(feature = "rand")]
 pub use delaunay::planar_delaunay;
 pub use grid::{
     cylinder, cylinder_with, planar_grid, planar_grid_with, prism, prism_with, torus, torus_with,
 };
-pub use irregular::{bipyramid, irregular_sphere};
+pub use irregular::bipyramid;
+#[cfg(feature = "rand")]
+pub use irregular::irregular_sphere;
 pub use jitter::Jitter;
 pub use loop_subdivision::loop_subdivide;
 pub use sphere::{
