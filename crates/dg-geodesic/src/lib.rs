@@ -4,20 +4,31 @@
 //! path on the piecewise-flat surface. This crate computes it *exactly* — equal to the true
 //! polyhedral distance up to round-off, not an approximation such as Dijkstra on edges, fast
 //! marching or the heat method — from vertex sources and from points of faces, to every
-//! vertex ([`GeodesicSolver::distances`]) and, with [`GeodesicOptions::keep_windows`], to any
-//! point inside a face ([`GeodesicField::distance_at`]).
+//! vertex ([`GeodesicSolver::distances`]) and, with [`GeodesicOptions::with_keep_windows`], to any
+//! point inside a face ([`GeodesicField::distance_at`]), with the shortest path from any
+//! surface point back to its source ([`GeodesicField::trace_path`], [`GeodesicPath`]; CSV
+//! and OBJ polylines with [`write_paths_csv`] and [`write_paths_obj`]).
 //!
 //! # Conventions
 //! - Distances are in mesh units; several sources give the minimum over the sources;
 //!   vertices no source reaches (other components) get `+∞`; with
-//!   [`GeodesicOptions::max_distance`] vertices beyond the cap get `+∞` and all others their
+//!   [`GeodesicOptions::with_max_distance`] vertices beyond the cap get `+∞` and all others their
 //!   exact distance.
-//! - Only edge lengths and connectivity are used (the algorithm is intrinsic):
-//!   [`GeodesicSolver::new`] takes a validated [`dg_mesh::TriMesh`],
+//! - Only edge lengths and connectivity are used (the algorithm is intrinsic), read from
+//!   dg-mesh's [`dg_mesh::IntrinsicGeometry`] and [`dg_mesh::Topology`]:
+//!   [`GeodesicSolver::new`] (or [`GeodesicSolver::new_with`] and a
+//!   [`dg_core::Parallelism`]) takes a validated [`dg_mesh::TriMesh`],
+//!   [`GeodesicSolver::from_intrinsic`] a mesh's connectivity with given lengths and angles,
 //!   [`GeodesicSolver::try_from_arrays`] raw positions and counter-clockwise triangles.
 //! - Generic over [`dg_core::Real`] (`f32` and `f64`); tolerances are relative to edge
-//!   lengths (`0.01 √ε · L`). Degenerate (zero-area, needle, very obtuse) triangles are
-//!   handled: no NaN, no panic.
+//!   lengths (`τ L`, `τ = 0.01 √ε`), and "a ray reaches this vertex" also to the size of the
+//!   unfolded source image (`τ (L + |s|)`: the rounding of an unfolding grows with its
+//!   distance). Differences of two windows' distances are formed without cancellation.
+//! - Degenerate geometry propagates: coincident and nearly coincident vertices, 1e-8 edges,
+//!   needles, slivers and zero-area faces give finite distances equal to those of the cleaned
+//!   mesh (vertices at the ends of edges shorter than `√ε` times their face emit
+//!   pseudo-sources, as their corner angles say nothing), and a flat 1 × 10000 strip matches
+//!   the Euclidean distance; no NaN, no panic.
 //!
 //! # Algorithm
 //! Mitchell–Mount–Papadimitriou *windows* (Surazhsky et al. 2005): a window on an edge is an
@@ -32,16 +43,36 @@
 //! - *endpoint walk*: `d(P) + |P x| < σ + |x − s|` for an endpoint `P` of the window's edge;
 //!   as `σ + |x − s| − |P x|` is monotone along the edge, the beaten part is an end interval
 //!   whose boundary solves a linear equation, so windows are trimmed or dropped exactly;
-//! - *pairwise checks* of overlapping windows waiting on the same edge: the two distance
-//!   functions meet at the roots of a quadratic; beaten end pieces are cut from both;
+//! - *pairwise checks* of overlapping windows waiting on the same edge, in one sweep over
+//!   the half-edge's windows sorted by start when it is propagated (`O(k log k)`): the
+//!   sign of the difference is settled from slope bounds where it can be, else the two
+//!   distance functions meet at the roots of a quadratic (factored coefficients, Newton
+//!   polishing far from the sources); beaten end pieces are cut from both;
 //! - *one angle, two sides*: a window that is not the best one at `c` through the same edge
 //!   keeps only the rays on its own side of the best ray `z → c`; rays crossing it are beaten
 //!   at the crossing point (triangle inequality);
 //! - a distance cap and degenerate (zero-width) windows.
 //!
-//! Saddle vertices (angle sum > 2π) and boundary vertices become pseudo-sources
-//! (`σ = d(v)`) once their distance is settled. The working memory is the pending windows
-//! only ([`GeodesicStats::peak_windows`], ~56 bytes each for `f64`) plus `O(V + F)`.
+//! Saddle vertices (angle sum > 2π) and reflex boundary vertices (angle sum > π) become
+//! pseudo-sources (`σ = d(v)`) once their distance is settled; at flat and convex vertices no
+//! shortest path bends, so they emit nothing. The working memory is the pending windows only
+//! ([`GeodesicStats::peak_windows`], ~48 bytes each for `f64`) plus `O(V + F)`.
+//!
+//! # Shortest paths
+//! With [`GeodesicOptions::with_keep_windows`] the propagated windows are kept (the interval,
+//! source image and distance of each, 48 bytes for `f64`; nothing else of the propagation).
+//! [`GeodesicField::trace_path`] walks back from a surface point: in each face it finds what
+//! gives the point its distance (a window through one of the face's edges, a corner, a
+//! point source; windows win ties within the tolerance), follows that straight ray to the
+//! next edge or vertex and continues there, until it reaches a source. The path bends only
+//! at saddle and boundary vertices (on degenerate meshes also at the ends of degenerate
+//! edges, where rays are not tracked), and its length is the distance.
+//!
+//! # Layout
+//! `geometry` packs the frames of the half-edges from dg-mesh's intrinsic layer; `window`
+//! holds the window algebra (pure functions: distances, ties of two windows, trimming,
+//! the child windows of a face crossing); `engine` the propagation; `api` the public types;
+//! `path` the tracing of shortest paths.
 //!
 //! # References
 //! - J. S. B. Mitchell, D. M. Mount, C. H. Papadimitriou, "The discrete geodesic problem",
@@ -64,8 +95,7 @@
 //! let f = vec![[0, 1, 3], [0, 3, 2], [2, 3, 5], [2, 5, 4]];
 //! let mesh = TriMesh::try_new(p, f)?;
 //! let solver = GeodesicSolver::new(&mesh);
-//! let mut options = GeodesicOptions::default();
-//! options.keep_windows = true; // for distances inside faces
+//! let options = GeodesicOptions::default().with_keep_windows(true); // for points in faces
 //! let field = solver.solve(&[GeodesicSource::Vertex(VertexId(0))], &options)?;
 //! let d = field.distances();
 //! assert!((d[5] - 5f64.sqrt()).abs() < 1e-14); // the straight line in the plane
@@ -78,12 +108,16 @@
 //! ```
 #![deny(missing_docs)]
 
-mod connectivity;
+mod api;
+mod engine;
 mod error;
-mod solver;
+mod geometry;
+mod path;
+mod window;
 
-pub use error::GeodesicError;
-pub use solver::{
+pub use api::{
     GeodesicField, GeodesicOptions, GeodesicSolver, GeodesicSource, GeodesicStats,
     exact_geodesic_distance, exact_geodesic_distance_with,
 };
+pub use error::GeodesicError;
+pub use path::{GeodesicPath, write_paths_csv, write_paths_obj};
