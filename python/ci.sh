@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# CI of the Python package: builds it from source in a fresh virtual environment
+# (pip install ./python, as a user would) and runs its tests. Called by .ci/run after the
+# cargo tests (whose build of the `dg` command the tests compare against).
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+python="${PYTHON:-python3}"
+venv="$PWD/target/ci-venv"
+rm -rf "$venv"
+"$python" -m venv "$venv"
+"$venv/bin/python" -m pip install --quiet --upgrade pip
+# The extension's Rust build goes to target/python (kept out of the source tree).
+export CARGO_TARGET_DIR="$PWD/target/python"
+export CARGO_INCREMENTAL=0
+start=$SECONDS
+"$venv/bin/python" -m pip install --verbose ./python pytest scipy numpy > target/ci-pip.log 2>&1 \
+    || { tail -50 target/ci-pip.log; exit 1; }
+echo "python/ci.sh: package built and installed in $((SECONDS - start)) s"
+unset CARGO_TARGET_DIR
+# From the repository root: python/nearly_smooth (without the compiled part) is not on the path,
+# so the tests import the installed package.
+"$venv/bin/python" -c "import nearly_smooth, sys; print('nearly_smooth', nearly_smooth.__version__, 'from', nearly_smooth.__file__)"
+"$venv/bin/python" -m pytest -p no:cacheprovider -q python/tests

@@ -1,0 +1,86 @@
+"""Type stubs of nearly_smooth (the compiled module nearly_smooth._nearly_smooth)."""
+
+import os
+from typing import Dict, Optional, Tuple
+
+import numpy as np
+import numpy.typing as npt
+import scipy.sparse
+
+__version__: str
+#: The fit presets, as the ``dg`` command names them.
+FIT_PRESETS: Tuple[str, ...]
+#: The preset used when ``fit`` is not given (the default of ``dg``: ``"jet4"``).
+DEFAULT_FIT: Optional[str]
+
+FloatArray = npt.NDArray[np.float64]
+IntArray = npt.NDArray[np.int64]
+
+def read_mesh(path: "str | os.PathLike[str]") -> Tuple[FloatArray, IntArray]:
+    """The file's vertices float64 (n, 3) and triangulated faces int64 (m, 3)."""
+
+def curvature(
+    V: npt.ArrayLike, F: npt.ArrayLike, *, fit: Optional[str] = None
+) -> Dict[str, FloatArray]:
+    """Curvature at every vertex: "K", "H", "k1", "k2" (n,); "normal", "d1", "d2" (n, 3)."""
+
+def geodesic(
+    V: npt.ArrayLike,
+    F: npt.ArrayLike,
+    sources: Optional[npt.ArrayLike] = None,
+    source_points: Optional[npt.ArrayLike] = None,
+) -> FloatArray:
+    """Exact geodesic distance (n,) from vertices and points (face, a, b); inf if unreachable."""
+
+class Field:
+    """A scalar field fitted on a Surface."""
+
+    @property
+    def values(self) -> FloatArray:
+        """The vertex values (n,)."""
+    def evaluate(self, faces: npt.ArrayLike, bary: npt.ArrayLike) -> Dict[str, FloatArray]:
+        """"f", "gradient" (k, 3), "hessian" (k, 3, 3), "hess_min", "hess_max", "laplacian"."""
+    def at_vertices(self) -> Dict[str, FloatArray]:
+        """The same keys at every vertex."""
+
+class Surface:
+    """A triangle mesh fitted once and ready to answer."""
+
+    def __init__(
+        self,
+        V: npt.ArrayLike,
+        F: npt.ArrayLike,
+        *,
+        fit: Optional[str] = None,
+        method: str = "smooth",
+    ) -> None: ...
+    @property
+    def n_vertices(self) -> int: ...
+    @property
+    def n_faces(self) -> int: ...
+    @property
+    def fit(self) -> Optional[str]: ...
+    def vertex_curvature(self) -> Dict[str, FloatArray]:
+        """As nearly_smooth.curvature."""
+    def curvature_at(self, faces: npt.ArrayLike, bary: npt.ArrayLike) -> Dict[str, FloatArray]:
+        """The keys of curvature plus "position" (k, 3), at points."""
+    def field(self, values: npt.ArrayLike) -> Field:
+        """The field of these vertex values (n,)."""
+    def geodesic(
+        self,
+        sources: Optional[npt.ArrayLike] = None,
+        source_points: Optional[npt.ArrayLike] = None,
+    ) -> FloatArray:
+        """Exact geodesic distance (n,)."""
+    def geodesic_field(
+        self,
+        sources: Optional[npt.ArrayLike] = None,
+        source_points: Optional[npt.ArrayLike] = None,
+    ) -> Field:
+        """The geodesic distance as a Field."""
+    def fitting_matrix(self) -> scipy.sparse.csr_matrix:
+        """(c·n, n): vertex values to the c coefficients per vertex."""
+    def gradient_matrix(self) -> scipy.sparse.csr_matrix:
+        """(3n, n): world-space gradient at the vertices."""
+    def laplacian_matrix(self) -> scipy.sparse.csr_matrix:
+        """(n, n): Laplace–Beltrami at the vertices."""
