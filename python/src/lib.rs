@@ -117,9 +117,10 @@ fn check_shape(
 
 /// The rows of a `(n, 3)` array: borrowed when it is C-contiguous, gathered otherwise.
 fn rows3<'a, T: Element + Copy>(array: &'a PyReadonlyArray2<'_, T>) -> Cow<'a, [[T; 3]]> {
+    // `as_slice` also accepts Fortran order (memory order, not rows): only C order is borrowed.
     match array.as_slice() {
-        Ok(flat) => Cow::Borrowed(flat.as_chunks::<3>().0),
-        Err(_) => Cow::Owned(
+        Ok(flat) if array.is_c_contiguous() => Cow::Borrowed(flat.as_chunks::<3>().0),
+        _ => Cow::Owned(
             array
                 .as_array()
                 .rows()
@@ -133,8 +134,8 @@ fn rows3<'a, T: Element + Copy>(array: &'a PyReadonlyArray2<'_, T>) -> Cow<'a, [
 /// The values of a `(n,)` array: borrowed when contiguous, gathered otherwise.
 fn values1<'a, T: Element + Copy>(array: &'a PyReadonlyArray1<'_, T>) -> Cow<'a, [T]> {
     match array.as_slice() {
-        Ok(flat) => Cow::Borrowed(flat),
-        Err(_) => Cow::Owned(array.as_array().iter().copied().collect()),
+        Ok(flat) if array.is_c_contiguous() => Cow::Borrowed(flat),
+        _ => Cow::Owned(array.as_array().iter().copied().collect()),
     }
 }
 

@@ -28,14 +28,14 @@ def test_bad_meshes(build):
     raises("vertices: cannot be read", build, [[0, 0, 0], [1, 0]], F0)
     bad = F0.copy()
     bad[2, 1] = 9
-    raises("does not exist|out of range", build, V0, bad)
+    raises("face 2, corner 1, refers to vertex index 9, but there are only 4 vertices", build, V0, bad)
     bad[2, 1] = -1
     raises("negative", build, V0, bad)
     nan = V0.copy()
     nan[1, 2] = np.nan
     raises("non-finite", build, nan, F0)
     raises("no faces", build, V0, np.zeros((0, 3), int))
-    raises("no faces", build, V0, [])
+    raises(r"faces must have shape \(n, 3\), got \(0,\)", build, V0, [])
     raises("more than once", build, V0, [[0, 1, 1]])
     raises("same direction", build, V0, [[0, 1, 2], [0, 1, 3]])
 

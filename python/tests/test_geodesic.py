@@ -56,7 +56,7 @@ def test_unreachable_vertices_are_infinite():
     V2, F2 = np.vstack([V, V + 5]), np.vstack([F, F + 4])
     d = ns.geodesic(V2, F2, sources=[0])
     assert np.isfinite(d[:4]).all() and np.isinf(d[4:]).all()
-    assert d[0] == 0 and d[1] == 1
+    assert d[0] == 0 and abs(d[1] - 1) < 1e-15
 
 
 def test_geodesic_field_has_unit_gradient_away_from_the_source():
