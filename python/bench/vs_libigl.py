@@ -42,13 +42,13 @@ def main(names):
         V, F = ns.read_mesh(ROOT / "data" / "meshes" / f"{name}.obj")
         k1, k2 = exact(name, V)
         t_ns, c = best(lambda: ns.curvature(V, F))
-        t_igl, (_, _, pv1, pv2, _) = best(lambda: igl.principal_curvature(V, F))
-        for label, t, a, b in [
-            ("nearly_smooth (jet4)", t_ns, c["k1"], c["k2"]),
-            ("igl.principal_curvature", t_igl, pv1, pv2),
-        ]:
-            # Both packages: k1 >= k2, positive on a sphere with outward normals... libigl's sign
-            # follows its own normal; compare the magnitudes' ordering as the closed form does.
+        rows = [("nearly_smooth (jet4)", t_ns, c["k1"], c["k2"])]
+        for radius in (5, 2):  # libigl's default, and a smaller neighbourhood
+            t, (_, _, pv1, pv2, _) = best(lambda: igl.principal_curvature(V, F, radius))
+            rows.append((f"igl.principal_curvature radius={radius}", t, pv1, pv2))
+        for label, t, a, b in rows:
+            # libigl's sign follows its own normal orientation: bring it to outward normals
+            # (positive mean curvature on these meshes), keeping k1 >= k2.
             if np.mean(a + b) < 0:
                 a, b = -b, -a
             h_err = np.sqrt(np.mean(((a + b) / 2 - (k1 + k2) / 2) ** 2))
