@@ -105,9 +105,15 @@ fn check_shape(
     if ok {
         return Ok(());
     }
+    // The names of the contract: V (n, 3), F (m, 3), values (n,), points (k,) and (k, 3).
+    let rows = match (what, columns) {
+        ("vertices" | "values", _) => "n",
+        ("faces", Some(_)) => "m",
+        _ => "k",
+    };
     let expected = match columns {
-        Some(c) => format!("(n, {c})"),
-        None => "(n,)".to_owned(),
+        Some(c) => format!("({rows}, {c})"),
+        None => format!("({rows},)"),
     };
     Err(PyValueError::new_err(format!(
         "{what} must have shape {expected}, got {}",

@@ -22,7 +22,7 @@ def raises(match, fn, *args, **kwargs):
 def test_bad_meshes(build):
     raises(r"vertices must have shape \(n, 3\), got \(4, 2\)", build, V0[:, :2], F0)
     raises(r"vertices must have shape \(n, 3\), got \(12,\)", build, V0.ravel(), F0)
-    raises(r"faces must have shape \(n, 3\), got \(4, 4\)", build, V0, np.hstack([F0, F0[:, :1]]))
+    raises(r"faces must have shape \(m, 3\), got \(4, 4\)", build, V0, np.hstack([F0, F0[:, :1]]))
     raises("faces must be integers", build, V0, F0.astype(float))
     raises("vertices: cannot be read as an array", build, "not a mesh", F0)
     raises("vertices: cannot be read", build, [[0, 0, 0], [1, 0]], F0)
@@ -35,7 +35,7 @@ def test_bad_meshes(build):
     nan[1, 2] = np.nan
     raises("non-finite", build, nan, F0)
     raises("no faces", build, V0, np.zeros((0, 3), int))
-    raises(r"faces must have shape \(n, 3\), got \(0,\)", build, V0, [])
+    raises(r"faces must have shape \(m, 3\), got \(0,\)", build, V0, [])
     raises("more than once", build, V0, [[0, 1, 1]])
     raises("same direction", build, V0, [[0, 1, 2], [0, 1, 3]])
 
@@ -52,7 +52,7 @@ def test_bad_points_and_values():
     raises("negative", s.curvature_at, [-1], [[1, 0, 0]])
     raises("barycentric", s.curvature_at, [0], [[0.5, 0.6, -0.1]])
     raises("barycentric", s.curvature_at, [0], [[np.nan, 0.5, 0.5]])
-    raises(r"bary must have shape \(n, 3\)", s.curvature_at, [0], [1, 0, 0])
+    raises(r"bary must have shape \(k, 3\)", s.curvature_at, [0], [1, 0, 0])
     raises("faces has 2 entries, bary has 1 rows", s.curvature_at, [0, 1], [[1, 0, 0]])
     raises("faces must be integers", s.curvature_at, [0.5], [[1, 0, 0]])
     raises(r"values must have shape \(n,\)", s.field, V)
