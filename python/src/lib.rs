@@ -413,6 +413,9 @@ fn csr_matrix<'py>(py: Python<'py>, matrix: CsMat<f64>) -> PyResult<Bound<'py, P
 // ---------------------------------------------------------------------------------------------
 // The module.
 
+/// `(V, F)` as numpy arrays.
+type MeshArrays<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<i64>>);
+
 /// Reads a mesh file (OBJ, PLY, OFF or STL, by extension) with the readers of `dg`.
 ///
 /// Returns ``(V, F)``: the file's vertices as float64 ``(n, 3)`` and its faces, triangulated
@@ -421,10 +424,7 @@ fn csr_matrix<'py>(py: Python<'py>, matrix: CsMat<f64>) -> PyResult<Bound<'py, P
 ///
 /// Raises ``OSError`` if the file cannot be read, ``ValueError`` if it cannot be parsed.
 #[pyfunction]
-fn read_mesh<'py>(
-    py: Python<'py>,
-    path: std::path::PathBuf,
-) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<i64>>)> {
+fn read_mesh<'py>(py: Python<'py>, path: std::path::PathBuf) -> PyResult<MeshArrays<'py>> {
     let raw = py.allow_threads(|| -> PyResult<_> {
         let format = Format::from_path(&path).map_err(value_error)?;
         let bytes = std::fs::read(&path)?;
