@@ -89,3 +89,24 @@ def test_calls_from_threads_agree(mesh):
     with ThreadPoolExecutor(4) as pool:
         for c in pool.map(lambda _: ns.curvature(V, F), range(8)):
             same(c, ref)
+
+
+def test_the_gil_is_released_while_fitting():
+    # While another thread builds a surface, this thread keeps running: the largest pause
+    # between its loop iterations is far shorter than the build (it would be the whole build
+    # if the extension held the GIL).
+    import threading
+    import time
+
+    V, F = ns.read_mesh(mesh_path("bunny_70k"))
+    start = time.perf_counter()
+    ns.Surface(V, F)
+    alone = time.perf_counter() - start
+    worker = threading.Thread(target=lambda: ns.Surface(V, F))
+    stamps = []
+    worker.start()
+    while worker.is_alive():
+        stamps.append(time.perf_counter())
+    worker.join()
+    gap = max(b - a for a, b in zip(stamps, stamps[1:]))
+    assert gap < alone / 4, f"longest pause {gap:.3f} s, the build alone {alone:.3f} s"
