@@ -1,5 +1,6 @@
 """Shared helpers: the repository's test data and the `dg` command built from this checkout."""
 
+import json
 import os
 import subprocess
 from pathlib import Path
@@ -28,19 +29,28 @@ def read_csv(path: Path) -> dict:
 
 @pytest.fixture(scope="session")
 def dg() -> Path:
-    """The `dg` binary of this checkout: $DG_BIN if set, else built with cargo (the test
-    profile, which `cargo test --workspace` of .ci/run has already built)."""
+    """The `dg` binary of this checkout: $DG_BIN if set, else the one `cargo test --workspace`
+    builds (after the cargo tests of .ci/run this only reads cargo's list of fresh artifacts;
+    on a fresh checkout it builds them)."""
     if "DG_BIN" in os.environ:
         return Path(os.environ["DG_BIN"])
-    subprocess.run(
-        ["cargo", "build", "--quiet", "--profile", "test", "-p", "dg-cli", "--bin", "dg"],
+    run = subprocess.run(
+        ["cargo", "test", "--workspace", "--no-run", "--message-format=json"],
         cwd=ROOT,
         check=True,
+        stdout=subprocess.PIPE,
+        text=True,
     )
-    target = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
-    binary = target / "debug" / "dg"
-    assert binary.is_file(), f"cargo did not build {binary}"
-    return binary
+    binaries = [
+        m["executable"]
+        for m in map(json.loads, run.stdout.splitlines())
+        if m.get("reason") == "compiler-artifact"
+        and m["target"]["name"] == "dg"
+        and m["target"]["kind"] == ["bin"]
+        and m.get("executable")
+    ]
+    assert binaries, "cargo built no dg binary"
+    return Path(binaries[-1])
 
 
 def unit_sphere_points(n_faces: int, per_face: int = 3, seed: int = 7):
