@@ -1,6 +1,8 @@
 //! Integration tests of dg-geodesic (one test binary).
 
 mod common;
+mod degenerate;
 mod errors;
+mod paths;
 mod properties;
 mod reference;

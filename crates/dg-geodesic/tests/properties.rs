@@ -122,8 +122,7 @@ macro_rules! property_tests {
                 let mesh = plane();
                 let diag = diagonal(&mesh);
                 let s = nearest_vertex(&mesh, Vector3::new(0.3, 0.2, 0.0));
-                let mut options = GeodesicOptions::default();
-                options.keep_windows = true;
+                let options = GeodesicOptions::default().with_keep_windows(true);
                 let field = GeodesicSolver::new(&mesh)
                     .solve(&[vsrc(s)], &options)
                     .unwrap();
@@ -269,8 +268,7 @@ macro_rules! property_tests {
                 let mut sorted = as_f64(full.distances());
                 sorted.sort_by(f64::total_cmp);
                 let cap = sorted[sorted.len() / 3];
-                let mut options = GeodesicOptions::default();
-                options.max_distance = Some(lit::<T>(cap));
+                let options = GeodesicOptions::default().with_max_distance(lit::<T>(cap));
                 let capped = solver.solve(&[vsrc(7)], &options).unwrap();
                 let (a, b) = (as_f64(full.distances()), as_f64(capped.distances()));
                 for v in 0..a.len() {
@@ -297,9 +295,16 @@ macro_rules! property_tests {
                     .collect();
                 let options = GeodesicOptions::default();
                 let par = solver.solve_many(&queries, &options);
-                for (q, r) in queries.iter().zip(&par) {
+                let seq_all =
+                    solver.solve_many_with(&queries, &options, dg_core::Parallelism::Sequential);
+                // A solver built sequentially is the same solver.
+                let solver_seq = GeodesicSolver::new_with(&mesh, dg_core::Parallelism::Sequential);
+                for ((q, r), s) in queries.iter().zip(&par).zip(&seq_all) {
                     let seq = solver.solve(q, &options).unwrap();
                     assert_eq!(r.as_ref().unwrap().distances(), seq.distances());
+                    assert_eq!(s.as_ref().unwrap().distances(), seq.distances());
+                    let other = solver_seq.solve(q, &options).unwrap();
+                    assert_eq!(other.distances(), seq.distances());
                 }
             }
 
