@@ -10,4 +10,5 @@ mod fit;
 mod geodesic;
 mod info;
 mod render;
+mod repair;
 mod sample;

@@ -21,6 +21,9 @@ pub struct Cli {
     #[arg(long, global = true, value_name = "N",
           value_parser = clap::value_parser!(u16).range(1..=1024))]
     pub threads: Option<u16>,
+    /// How mesh files are repaired (global).
+    #[command(flatten)]
+    pub repair: RepairFlags,
     /// The command.
     #[command(subcommand)]
     pub command: Command,
@@ -58,6 +61,9 @@ pub enum Command {
     /// Runs the paper's pipeline on a built-in shape and writes pictures, meshes and a report,
     /// with the accuracy of every fit, blended and interpolated, on built-in shapes.
     Demo(DemoArgs),
+    /// Repairs a mesh file (welds, triangulates, drops degenerate and duplicate faces,
+    /// orients, splits non-manifold vertices) and writes the result, printing what was done.
+    Repair(RepairArgs),
 }
 
 /// How operators are evaluated between vertices.
@@ -150,6 +156,12 @@ pub struct GeodesicArgs {
     /// Output: .csv, .ply, or - for standard output (the default).
     #[arg(short = 'o', long = "output", value_name = "OUT")]
     pub out: Option<String>,
+    /// Trace the shortest paths from these vertices to their nearest source (needs --paths-out).
+    #[arg(long = "path-to", value_name = "V[,V...]", value_parser = vertex_list, requires = "paths_out")]
+    pub path_to: Vec<VertexList>,
+    /// Where the paths go: .csv (surface points) or .obj (polylines).
+    #[arg(long = "paths-out", value_name = "FILE", requires = "path_to")]
+    pub paths_out: Option<PathBuf>,
 }
 
 /// `dg field`.
@@ -335,6 +347,9 @@ pub struct RenderArgs {
     /// Output PNG file.
     #[arg(short = 'o', long = "output", value_name = "OUT.png", value_parser = png_output)]
     pub out: PathBuf,
+    /// Draw the shortest paths from these vertices to the sources of --quantity geodesic:S.
+    #[arg(long = "paths-to", value_name = "V[,V...]", value_parser = vertex_list)]
+    pub paths_to: Vec<VertexList>,
     /// The vertex fit.
     #[command(flatten)]
     pub fit: FitArg,
@@ -357,6 +372,39 @@ pub struct DemoArgs {
     /// The vertex fit.
     #[command(flatten)]
     pub fit: FitArg,
+}
+
+/// The repair flags every command takes (`--strict`, `--weld TOL`, `--no-weld`).
+#[derive(Clone, Copy, Debug, Default, Args)]
+pub struct RepairFlags {
+    /// Refuse a mesh file that needs repair instead of repairing it.
+    #[arg(long, global = true)]
+    pub strict: bool,
+    /// Weld vertices closer than TOL times the bounding-box diagonal (default: exact duplicates).
+    #[arg(long, global = true, value_name = "TOL", value_parser = weld_tolerance,
+          conflicts_with = "no_weld")]
+    pub weld: Option<f64>,
+    /// Do not weld coincident vertices.
+    #[arg(long = "no-weld", global = true)]
+    pub no_weld: bool,
+}
+
+fn weld_tolerance(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(t) if t.is_finite() && (0.0..1.0).contains(&t) => Ok(t),
+        _ => Err(format!("expected a tolerance in [0, 1) relative to the bounding-box diagonal, found {text:?}")),
+    }
+}
+
+/// `dg repair`.
+#[derive(Debug, Args)]
+pub struct RepairArgs {
+    /// The mesh file.
+    #[arg(value_name = "MESH")]
+    pub mesh: PathBuf,
+    /// Output mesh: .ply or .obj.
+    #[arg(short = 'o', long = "output", value_name = "OUT.ply|OUT.obj", value_parser = mesh_output)]
+    pub out: PathBuf,
 }
 
 #[cfg(test)]

@@ -51,6 +51,7 @@ pub fn main() -> ExitCode {
             .num_threads(usize::from(n))
             .build_global();
     }
+    mesh_io::configure(cli.repair);
     match commands::run(cli.command, globals) {
         Ok(()) => ExitCode::SUCCESS,
         Err(error) => {

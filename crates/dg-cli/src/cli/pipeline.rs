@@ -1,17 +1,21 @@
-//! The paper's pipeline as the commands use it: vertex fits (mesh-fit), the corner table and
-//! the evaluators of both methods (mesh-blend), and the tables of `dg curvature` / `dg field`.
-//! Every number comes from those crates; this module only arranges them into columns.
+//! The paper's pipeline as the commands use it: [`nearly_smooth::Surface`] (repair, vertex
+//! fits, answers per input vertex and on input faces) and the tables of `dg curvature` /
+//! `dg field`. Every number comes from the library crates; this module only arranges them into
+//! columns. [`Fitted`] (the evaluators of both methods over a mesh's fits) remains for the
+//! pictures and `dg demo`; [`Fitted::from_surface`] builds it from a surface's own fit.
 
 use std::path::Path;
 
 use anyhow::{Context, Result};
 use dg_cli::input::Sample;
-use dg_core::{FieldOperators, PolynomialField};
-use dg_mesh::{FaceId, SurfacePoint, TriMesh, VertexId};
+use dg_core::PolynomialField;
+use dg_mesh::repair::RepairMaps;
+use dg_mesh::{SurfacePoint, TriMesh};
+use nearly_smooth::{FacePoint, Field, Surface};
 use mesh_blend::{
     BlendError, FaceCorners, Method as BlendMethod, PointEvaluation, SurfaceEvaluator,
 };
-use mesh_fit::{FitError, FitPreset, MeshFit, fit_mesh_with};
+use mesh_fit::{FitPreset, MeshFit, fit_mesh_with};
 
 use super::Globals;
 use super::args::Method;
@@ -83,6 +87,18 @@ impl<'m> Fitted<'m> {
         Ok(Self { mesh, fit, corners })
     }
 
+    /// The evaluators over a surface's own fit (nothing is fitted again).
+    ///
+    /// # Errors
+    /// If the corner table cannot be built.
+    pub fn from_surface(surface: &'m Surface<f64>) -> Result<Self> {
+        let mesh = surface.mesh();
+        let fit = surface.fit().clone();
+        let corners = FaceCorners::from_patches(mesh, fit.patches(), fit.polar())
+            .context("cannot build the corner coordinates of the blending step")?;
+        Ok(Self { mesh, fit, corners })
+    }
+
     /// The evaluator of `method`.
     pub fn evaluator(&self, method: Method) -> Result<SurfaceEvaluator<'_, f64>> {
         Ok(SurfaceEvaluator::try_new(
@@ -117,32 +133,58 @@ impl<'m> Fitted<'m> {
     }
 }
 
-/// Checks sample points against the mesh (face exists, weights inside it).
+/// Sample points (`face,alpha,beta` on the input's faces) as input face points.
+pub fn face_points(samples: &[Sample]) -> Vec<FacePoint<f64>> {
+    samples
+        .iter()
+        .map(|s| FacePoint::new(s.face as usize, [1.0 - s.alpha - s.beta, s.alpha, s.beta]))
+        .collect()
+}
+
+/// Checks sample points on the input's faces and carries them to the surface's mesh (the
+/// same 3D points; weights permuted where repair flipped a face).
 ///
 /// # Errors
 /// The first bad sample, with its row number (data rows counted from 1).
-pub fn surface_points(mesh: &TriMesh<f64>, samples: &[Sample]) -> Result<Vec<SurfacePoint<f64>>> {
+pub fn surface_points(
+    mesh: &TriMesh<f64>,
+    maps: &RepairMaps,
+    samples: &[Sample],
+) -> Result<Vec<SurfacePoint<f64>>> {
     samples
         .iter()
         .enumerate()
         .map(|(i, s)| {
-            SurfacePoint::from_alpha_beta(mesh, FaceId(s.face), s.alpha, s.beta)
-                .with_context(|| format!("sample {} ({},{},{})", i + 1, s.face, s.alpha, s.beta))
+            let what = || format!("sample {} ({},{},{})", i + 1, s.face, s.alpha, s.beta);
+            let p = maps
+                .point_to_mesh(s.face as usize, [1.0 - s.alpha - s.beta, s.alpha, s.beta])
+                .with_context(what)?;
+            SurfacePoint::try_new(mesh, p.face, p.bary)
+                .map_err(anyhow::Error::from)
+                .and_then(|p| {
+                    // Weights inside the face, as the input gave them.
+                    SurfacePoint::from_alpha_beta(mesh, p.face, p.bary[1], p.bary[2])
+                        .map(|_| p)
+                        .map_err(anyhow::Error::from)
+                })
+                .with_context(what)
         })
         .collect()
 }
 
-/// The points of an `--at SAMPLES` file on `mesh`, or `None` when no file is given.
+/// The samples of an `--at SAMPLES` file, or `None` when no file is given.
+pub fn read_at(at: Option<&Path>) -> Result<Option<Vec<Sample>>> {
+    at.map(super::mesh_io::read_samples).transpose()
+}
+
+/// The points of `samples` on the surface's mesh (errors name the samples file).
 pub fn sample_points(
-    mesh: &TriMesh<f64>,
-    at: Option<&Path>,
-) -> Result<Option<Vec<SurfacePoint<f64>>>> {
-    let Some(path) = at else { return Ok(None) };
-    let samples = super::mesh_io::read_samples(path)?;
-    let name = path.display().to_string();
-    surface_points(mesh, &samples)
-        .with_context(|| name)
-        .map(Some)
+    surface: &Surface<f64>,
+    samples: &[Sample],
+    at: &Path,
+) -> Result<Vec<SurfacePoint<f64>>> {
+    let maps = super::mesh_io::maps(surface)?;
+    surface_points(surface.mesh(), maps, samples).with_context(|| at.display().to_string())
 }
 
 /// A table: one column per name, filled row by row; a row that cannot be evaluated is NaN
@@ -234,25 +276,50 @@ fn arr(v: &dg_core::Vector3<f64>) -> [f64; 3] {
     [v.x, v.y, v.z]
 }
 
-/// Curvature at every vertex from its own patch (both methods agree there): position of the
-/// vertex, the patch's normal, curvatures and metric in the fit's domain.
-pub fn vertex_curvature(fitted: &Fitted) -> Table {
-    let n = fitted.mesh.n_vertices();
+/// The position of every input vertex on the surface (its mesh vertex; NaN for a vertex on no
+/// face).
+pub fn input_positions(surface: &Surface<f64>, maps: &RepairMaps) -> Vec<[f64; 3]> {
+    (0..maps.n_input_vertices())
+        .map(|i| {
+            maps.mesh_vertex(i)
+                .map_or([f64::NAN; 3], |v| arr(&surface.mesh().position(v)))
+        })
+        .collect()
+}
+
+/// Curvature at every input vertex from its vertex's patch (both methods agree there):
+/// position of the vertex, the patch's normal, curvatures ([`Surface::vertex_curvature`]) and
+/// the patch's metric in the fit's domain. Welded duplicates share their vertex's row, a split
+/// vertex has the row of its primary copy, a vertex on no face a NaN row.
+pub fn vertex_curvature(surface: &Surface<f64>, maps: &RepairMaps) -> Table {
+    let c = surface.vertex_curvature();
+    let n = c.len();
     let mut table = Table::new(CURVATURE_COLUMNS.len(), n);
+    let failed: std::collections::HashSet<usize> = c.failed.iter().copied().collect();
     for i in 0..n {
-        let v = VertexId(i as u32);
-        let row = fitted
-            .fit
-            .vertex_geometry(v)
-            .map(|g| {
-                curvature_row(
-                    arr(&fitted.mesh.position(v)),
-                    arr(&g.normal()),
-                    &g.curvature(),
-                    &g.metric(),
-                )
+        let row = if failed.contains(&i) {
+            Err(match maps.mesh_vertex(i) {
+                None => "the vertex is on no face".to_string(),
+                Some(v) => match surface.fit().vertex_geometry(v) {
+                    Err(e) => e.to_string(),
+                    Ok(_) => "no curvature".to_string(),
+                },
             })
-            .map_err(|e: FitError| e.to_string());
+        } else {
+            let metric = maps
+                .mesh_vertex(i)
+                .and_then(|v| surface.fit().vertex_geometry(v).ok())
+                .map_or([f64::NAN; 3], |g| {
+                    let m = g.metric();
+                    [m[(0, 0)], m[(0, 1)], m[(1, 1)]]
+                });
+            let (p, nn, d1, d2) = (c.position[i], c.normal[i], c.d1[i], c.d2[i]);
+            Ok(vec![
+                p[0], p[1], p[2], nn[0], nn[1], nn[2], c.gaussian[i], c.mean[i], c.k1[i],
+                c.k2[i], d1[0], d1[1], d1[2], d2[0], d2[1], d2[2], metric[0], metric[1],
+                metric[2],
+            ])
+        };
         table.push(row, || format!("vertex {i}"));
     }
     table
@@ -280,58 +347,74 @@ pub fn point_curvature(evaluations: &[Result<PointEvaluation<f64>, BlendError>])
     table
 }
 
-fn field_row(position: [f64; 3], f: &FieldOperators<f64>) -> Vec<f64> {
-    vec![
-        position[0],
-        position[1],
-        position[2],
-        f.value,
-        f.gradient.x,
-        f.gradient.y,
-        f.gradient.z,
-        f.hessian_eigen.min,
-        f.hessian_eigen.max,
-        f.laplacian,
-    ]
-}
-
-/// Field operators at every vertex from the vertex's field fit.
-pub fn vertex_field(fitted: &Fitted, values: &[f64]) -> Table {
-    let n = fitted.mesh.n_vertices();
+/// The field's rows at `positions` from an evaluation of [`Surface`].
+fn field_table(positions: &[[f64; 3]], e: &nearly_smooth::FieldEvaluation<f64>, what: &str) -> Table {
+    let n = e.len();
     let mut table = Table::new(FIELD_COLUMNS.len(), n);
-    match fitted.fit.vertex_field_operators(values) {
-        Ok(ops) => {
-            for (i, op) in ops.iter().enumerate() {
-                let v = VertexId(i as u32);
-                let row = op
-                    .as_ref()
-                    .map(|f| field_row(arr(&fitted.mesh.position(v)), f))
-                    .map_err(ToString::to_string);
-                table.push(row, || format!("vertex {i}"));
-            }
-        }
-        Err(e) => {
-            for i in 0..n {
-                table.push(Err(e.to_string()), || format!("vertex {i}"));
-            }
-        }
+    let failed: std::collections::HashSet<usize> = e.failed.iter().copied().collect();
+    for i in 0..n {
+        let p = positions[i];
+        let g = e.gradient[i];
+        let row = [
+            p[0],
+            p[1],
+            p[2],
+            e.value[i],
+            g[0],
+            g[1],
+            g[2],
+            e.hess_min[i],
+            e.hess_max[i],
+            e.laplacian[i],
+        ];
+        let row = if failed.contains(&i) || !row.iter().all(|x| x.is_finite()) {
+            Err("the patch is degenerate or a value in its stencil is not finite".to_string())
+        } else {
+            Ok(row.to_vec())
+        };
+        table.push(row, || format!("{what} {}", i + 1));
     }
     table
 }
 
-/// Field operators at sample points (the first field of each evaluation).
-pub fn point_field(evaluations: &[Result<PointEvaluation<f64>, BlendError>]) -> Table {
-    let mut table = Table::new(FIELD_COLUMNS.len(), evaluations.len());
-    for (i, e) in evaluations.iter().enumerate() {
-        let row = e.as_ref().map_err(ToString::to_string).and_then(|e| {
-            let row = field_row(arr(&e.geometry.position), &e.fields[0]);
-            if row.iter().all(|x| x.is_finite()) {
-                Ok(row)
-            } else {
-                Err("a vertex value of the field is not finite".to_string())
-            }
-        });
-        table.push(row, || format!("sample {}", i + 1));
+/// Field operators at every input vertex from its vertex's field fit
+/// ([`Surface::field_at_vertices`]).
+///
+/// # Errors
+/// If the field is not one of `surface`'s (a programming error).
+pub fn vertex_field(surface: &Surface<f64>, maps: &RepairMaps, field: &Field<f64>) -> Result<Table> {
+    let e = surface.field_at_vertices(field)?;
+    Ok(field_table(&input_positions(surface, maps), &e, "vertex"))
+}
+
+/// Field operators at points of the input's faces ([`Surface::evaluate_field`]), with the
+/// points on the surface ([`Surface::curvature_at`]) as positions.
+///
+/// # Errors
+/// A point outside the input's faces.
+pub fn point_field(
+    surface: &Surface<f64>,
+    field: &Field<f64>,
+    points: &[FacePoint<f64>],
+    globals: Globals,
+) -> Result<Table> {
+    let (positions, e) = Progress::spin(globals, "evaluating", || -> Result<_> {
+        Ok((
+            surface.curvature_at(points)?.position,
+            surface.evaluate_field(field, points)?,
+        ))
+    })?;
+    Ok(field_table(&positions, &e, "sample"))
+}
+
+/// A note when welded duplicates carried different values (the field takes their mean).
+pub fn disagreeing_note(field: &Field<f64>, globals: Globals) {
+    let d = field.disagreeing_vertices();
+    if !d.is_empty() && !globals.quiet {
+        eprintln!(
+            "dg: note: {} welded vertices carry different values (first: vertex {}); the field takes their mean there",
+            d.len(),
+            d[0]
+        );
     }
-    table
 }

@@ -1,7 +1,9 @@
 //! `dg curvature MESH [--at SAMPLES] [--method smooth|linear] [--fit NAME] [-o OUT]`.
 //!
-//! Without `--at`: one row per vertex from the vertex patch of `--fit` (both methods agree at
-//! the vertices; the metric is the patch's in the fit's domain). With `--at`: one row per sample,
+//! Without `--at`: one row per input vertex, in input order, from the vertex patch of `--fit`
+//! (both methods agree at the vertices; the metric is the patch's in the fit's domain). Welded
+//! duplicates share their vertex's row, a split non-manifold vertex has the row of its primary
+//! copy, a vertex on no face a NaN row. With `--at`: one row per sample on the input's faces,
 //! from the blended patch (smooth) or the interpolated vertex estimates (linear), metric in the
 //! triangle frame.
 
@@ -14,21 +16,24 @@ use crate::cli::pipeline::{self, CURVATURE_COLUMNS, Fitted};
 
 /// Runs `dg curvature`.
 pub fn run(args: &CurvatureArgs, globals: Globals) -> Result<()> {
-    let target = TableTarget::from_arg(args.out.as_deref(), args.at.is_none())?;
-    let loaded = mesh_io::read(&args.mesh, globals)?;
-    let mesh = &loaded.mesh;
+    let mut inputs = vec![args.mesh.as_path()];
+    inputs.extend(args.at.as_deref());
+    let target = TableTarget::from_arg(args.out.as_deref(), args.at.is_none(), &inputs)?;
+    let samples = pipeline::read_at(args.at.as_deref())?;
     let file = args.mesh.display().to_string();
-    let points = pipeline::sample_points(mesh, args.at.as_deref())?;
-    let fitted = Fitted::new(mesh, args.fit.preset, globals).with_context(|| file.clone())?;
-    let table = match &points {
-        None => pipeline::vertex_curvature(&fitted),
-        Some(points) => {
+    let (surface, input) = mesh_io::open(&args.mesh, args.fit.preset, args.method, globals)?;
+    let maps = mesh_io::maps(&surface)?;
+    let table = match (&samples, args.at.as_deref()) {
+        (Some(samples), Some(at)) => {
+            let points = pipeline::sample_points(&surface, samples, at)?;
+            let fitted = Fitted::from_surface(&surface).with_context(|| file.clone())?;
             let e = fitted
-                .evaluate(args.method, points, &[], globals)
+                .evaluate(args.method, &points, &[], globals)
                 .with_context(|| file.clone())?;
             pipeline::point_curvature(&e)
         }
+        _ => pipeline::vertex_curvature(&surface, maps),
     };
     table.note(globals);
-    target.write(mesh, &CURVATURE_COLUMNS, &table.slices())
+    target.write(&input, maps, &CURVATURE_COLUMNS, &table.slices())
 }

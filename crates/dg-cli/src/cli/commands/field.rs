@@ -1,28 +1,36 @@
 //! `dg field MESH (--values FILE | --geodesic V[,V...]) [--at SAMPLES] [--method smooth|linear]
 //! [--fit NAME] [-o OUT]`: value, gradient, Hessian eigenvalues and Laplacian of a scalar field.
+//!
+//! Rows: one per input vertex (input order; welded duplicates share their vertex's row, a split
+//! vertex has its primary copy's) or one per sample on the input's faces. Welded duplicates
+//! whose `--values` differ take their mean (with a note).
 
-use anyhow::{Context, Result, bail};
-use dg_mesh::TriMesh;
+use std::path::Path;
+
+use anyhow::Result;
+use nearly_smooth::{Field, Surface};
 
 use super::geodesic;
 use crate::cli::Globals;
 use crate::cli::args::{FieldArgs, VertexList};
+use crate::cli::failure::usage;
 use crate::cli::mesh_io::{self, TableTarget};
-use crate::cli::pipeline::{self, FIELD_COLUMNS, Fitted};
+use crate::cli::pipeline::{self, FIELD_COLUMNS};
 
-/// The vertex values of a field: read from a file (non-finite values, such as the `inf` of
-/// `dg geodesic` for unreachable vertices, are kept and noted) or computed as the exact
-/// geodesic distance from source vertices (every vertex must be reachable).
+/// The vertex values of a field, one per input vertex: read from a file (non-finite values,
+/// such as the `inf` of `dg geodesic` for unreachable vertices, are kept and noted) or computed
+/// as the exact geodesic distance from source vertices (unreachable vertices are `inf`, noted,
+/// and their rows NaN).
 pub fn field_values(
-    mesh: &TriMesh<f64>,
+    surface: &Surface<f64>,
     file: &str,
-    values: Option<&std::path::Path>,
+    values: Option<&Path>,
     geodesic: Option<&VertexList>,
     globals: Globals,
 ) -> Result<Vec<f64>> {
     match (values, geodesic) {
         (Some(path), _) => {
-            let values = mesh_io::read_values(path, mesh.n_vertices())?;
+            let values = mesh_io::read_values(path, surface.n_vertices())?;
             let bad = dg_cli::input::count_non_finite(&values);
             if bad > 0 && !globals.quiet {
                 eprintln!(
@@ -34,47 +42,48 @@ pub fn field_values(
             Ok(values)
         }
         (None, Some(list)) => {
-            let sources = geodesic::sources(mesh, std::slice::from_ref(list), &[])
-                .with_context(|| file.to_string())?;
-            let d =
-                geodesic::distances(mesh, &sources, globals).with_context(|| file.to_string())?;
-            if let Some(v) = d.iter().position(|x| !x.is_finite()) {
-                bail!(
-                    "{file}: vertex {v} is not connected to a source, so the distance field has no \
-                     derivatives there (use dg geodesic to see the distances)"
-                );
-            }
-            Ok(d)
+            let sources = geodesic::sources(surface, std::slice::from_ref(list), &[])
+                .map_err(|e| e.context(file.to_string()))?;
+            geodesic::distances(surface, &sources, file, globals)
         }
-        (None, None) => bail!("a field is needed (--values FILE or --geodesic V[,V...])"),
+        (None, None) => Err(usage("a field is needed (--values FILE or --geodesic V[,V...])")),
     }
+}
+
+/// The field of `values` on `surface`, with a note for welded duplicates that disagree.
+pub fn fit_field(surface: &Surface<f64>, values: &[f64], globals: Globals) -> Result<Field<f64>> {
+    let field = surface.field(values)?;
+    pipeline::disagreeing_note(&field, globals);
+    Ok(field)
 }
 
 /// Runs `dg field`.
 pub fn run(args: &FieldArgs, globals: Globals) -> Result<()> {
-    let target = TableTarget::from_arg(args.out.as_deref(), args.at.is_none())?;
-    let loaded = mesh_io::read(&args.mesh, globals)?;
-    let mesh = &loaded.mesh;
+    let mut inputs = vec![args.mesh.as_path()];
+    inputs.extend(args.at.as_deref());
+    inputs.extend(args.values.as_deref());
+    let target = TableTarget::from_arg(args.out.as_deref(), args.at.is_none(), &inputs)?;
+    let samples = pipeline::read_at(args.at.as_deref())?;
     let file = args.mesh.display().to_string();
-    let points = pipeline::sample_points(mesh, args.at.as_deref())?;
+    let (surface, input) = mesh_io::open(&args.mesh, args.fit.preset, args.method, globals)?;
+    let maps = mesh_io::maps(&surface)?;
     let values = field_values(
-        mesh,
+        &surface,
         &file,
         args.values.as_deref(),
         args.geodesic.as_ref(),
         globals,
     )?;
-    let fitted = Fitted::new(mesh, args.fit.preset, globals).with_context(|| file.clone())?;
-    let table = match &points {
-        None => pipeline::vertex_field(&fitted, &values),
-        Some(points) => {
-            let field = fitted.field(&values)?;
-            let e = fitted
-                .evaluate(args.method, points, &[&field], globals)
-                .with_context(|| file.clone())?;
-            pipeline::point_field(&e)
+    let field = fit_field(&surface, &values, globals)?;
+    let table = match (&samples, args.at.as_deref()) {
+        (Some(samples), Some(at)) => {
+            // Checked as the other commands check them (face, weights), errors naming the file.
+            pipeline::sample_points(&surface, samples, at)?;
+            let points = pipeline::face_points(samples);
+            pipeline::point_field(&surface, &field, &points, globals)?
         }
+        _ => pipeline::vertex_field(&surface, maps, &field)?,
     };
     table.note(globals);
-    target.write(mesh, &FIELD_COLUMNS, &table.slices())
+    target.write(&input, maps, &FIELD_COLUMNS, &table.slices())
 }

@@ -64,10 +64,18 @@ fn fit_lines(
     Ok(())
 }
 
-/// Runs `dg info`.
+/// Runs `dg info`: what repair does to the file (the `repair:` section), then the repaired
+/// mesh's counts, topology, fit and warnings.
 pub fn run(args: &InfoArgs, globals: Globals) -> Result<()> {
-    let loaded = mesh_io::read(&args.mesh, globals)?;
-    let mesh = &loaded.mesh;
+    // The repair is listed on standard output, not as notes.
+    let quiet = Globals {
+        quiet: true,
+        ..globals
+    };
+    let loaded = mesh_io::read_repaired(&args.mesh, quiet)?;
+    let mesh = &loaded.repaired.mesh;
+    let maps = &loaded.repaired.maps;
+    let repair_lines = loaded.repaired.report.lines();
     let topo = mesh.topology();
     let report = mesh.report();
     let mut out = String::new();
@@ -78,6 +86,21 @@ pub fn run(args: &InfoArgs, globals: Globals) -> Result<()> {
         "format: {:?} ({:?})",
         loaded.report.format, loaded.report.encoding
     )?;
+    writeln!(w, "input vertices: {}", maps.n_input_vertices())?;
+    writeln!(
+        w,
+        "input faces: {} ({} triangles)",
+        maps.n_input_polygons(),
+        maps.n_input_triangles()
+    )?;
+    if repair_lines.is_empty() {
+        writeln!(w, "repair: none")?;
+    } else {
+        writeln!(w, "repair: {}", repair_lines.len())?;
+        for line in &repair_lines {
+            writeln!(w, "  {line}")?;
+        }
+    }
     writeln!(w, "vertices: {}", mesh.n_vertices())?;
     writeln!(w, "faces: {}", mesh.n_faces())?;
     writeln!(w, "edges: {}", topo.n_edges())?;
@@ -156,12 +179,6 @@ pub fn run(args: &InfoArgs, globals: Globals) -> Result<()> {
         ));
     }
     let load = &loaded.report;
-    if load.polygons_triangulated > 0 {
-        warnings.push(format!(
-            "{} polygons were fan-triangulated",
-            load.polygons_triangulated
-        ));
-    }
     if load.vertices_welded > 0 {
         warnings.push(format!("{} STL corners were welded", load.vertices_welded));
     }

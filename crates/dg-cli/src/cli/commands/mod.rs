@@ -7,6 +7,7 @@ mod geodesic;
 mod info;
 mod reconstruct;
 mod render;
+mod repair;
 mod sample;
 
 use anyhow::Result;
@@ -25,5 +26,6 @@ pub fn run(command: Command, globals: Globals) -> Result<()> {
         Command::Sample(a) => sample::run(&a, globals),
         Command::Reconstruct(a) => reconstruct::run(&a, globals),
         Command::Demo(a) => demo::run(&a, globals),
+        Command::Repair(a) => repair::run(&a, globals),
     }
 }

@@ -18,21 +18,23 @@ pub const MAX_TRIANGLES: u64 = 50_000_000;
 
 /// Runs `dg reconstruct`.
 pub fn run(args: &ReconstructArgs, globals: Globals) -> Result<()> {
-    let loaded = mesh_io::read(&args.mesh, globals)?;
-    let mesh = &loaded.mesh;
+    mesh_io::refuse_same(&args.out, &[args.mesh.as_path()])?;
+    let file = args.mesh.display().to_string();
+    let (surface, _input) = mesh_io::open(&args.mesh, args.fit.preset, Method::Smooth, globals)?;
+    let mesh = surface.mesh();
     let k = u64::from(args.subdivisions);
     if k.saturating_mul(k).saturating_mul(mesh.n_faces() as u64) > MAX_TRIANGLES || k > 1024 {
         return Err(usage(format!(
             "--subdivisions {k} gives more than {MAX_TRIANGLES} triangles on this mesh"
         )));
     }
-    let file = args.mesh.display().to_string();
-    let fitted = Fitted::new(mesh, args.fit.preset, globals).with_context(|| file.clone())?;
+    let fitted = Fitted::from_surface(&surface).with_context(|| file.clone())?;
     let eval = fitted.evaluator(Method::Smooth)?;
     let rec = Progress::spin(globals, "reconstructing", || {
         reconstruct_mesh(&eval, k as usize)
     })
     .with_context(|| file.clone())?;
+    // Written atomically (a temporary file beside the target, renamed over it).
     write_mesh(&args.out, &rec.mesh, &WriteOptions::new())?;
     Ok(())
 }

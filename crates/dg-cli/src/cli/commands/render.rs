@@ -8,9 +8,10 @@
 
 use anyhow::{Context, Result};
 use dg_cli::input::Quantity;
-use dg_render::{ColourMapChoice, Projection, RenderOptions, UpAxis, View, render};
+use dg_render::{ColourMapChoice, Glyph, Projection, RenderOptions, UpAxis, View, render};
 
-use super::field::field_values;
+use super::field::{field_values, fit_field};
+use super::geodesic;
 use crate::cli::Globals;
 use crate::cli::args::{ColourMapArg, GlyphKind, RenderArgs, Up, VertexList};
 use crate::cli::failure::usage;
@@ -55,7 +56,12 @@ pub fn draw_png(
             rendering.report.non_finite_values
         );
     }
-    rendering.image.write_png(out)?;
+    mesh_io::write_file(out, |w| {
+        rendering
+            .image
+            .encode_png(&mut *w)
+            .map_err(std::io::Error::other)
+    })?;
     Ok(())
 }
 
@@ -87,17 +93,30 @@ pub fn run(args: &RenderArgs, globals: Globals) -> Result<()> {
              laplacian:geodesic:0",
         ));
     }
-    let loaded = mesh_io::read(&args.mesh, globals)?;
-    let mesh = &loaded.mesh;
+    if !args.paths_to.is_empty() && sources.is_none() {
+        return Err(usage(
+            "--paths-to draws shortest paths to the sources of --quantity geodesic:S (or \
+             laplacian:geodesic:S, ...)",
+        ));
+    }
+    let mut inputs = vec![args.mesh.as_path()];
+    inputs.extend(args.values.as_deref());
+    mesh_io::refuse_same(&args.out, &inputs)?;
     let file = args.mesh.display().to_string();
+    let (surface, _input) = mesh_io::open(&args.mesh, args.fit.preset, args.method, globals)?;
+    let maps = mesh_io::maps(&surface)?;
+    let mesh = surface.mesh();
     let field = if needs_field {
-        Some(field_values(
-            mesh,
+        let values = field_values(
+            &surface,
             &file,
             args.values.as_deref(),
             sources.as_ref(),
             globals,
-        )?)
+        )?;
+        // The notes about welded duplicates; the picture draws on the surface's mesh.
+        fit_field(&surface, &values, globals)?;
+        Some(maps.values_to_mesh(&values)?.values)
     } else {
         None
     };
@@ -109,7 +128,7 @@ pub fn run(args: &RenderArgs, globals: Globals) -> Result<()> {
             .unwrap_or_default(),
         (None, None) => String::new(),
     };
-    let fitted = Fitted::new(mesh, args.fit.preset, globals).with_context(|| file.clone())?;
+    let fitted = Fitted::from_surface(&surface).with_context(|| file.clone())?;
     let spec = DrawSpec {
         method: args.method,
         scalar: Some(scalar),
@@ -121,6 +140,36 @@ pub fn run(args: &RenderArgs, globals: Globals) -> Result<()> {
         glyphs: args.glyphs,
         glyph_count: args.glyph_count as usize,
     };
-    let drawing = picture::draw(&fitted, &spec, globals).with_context(|| file.clone())?;
+    let mut drawing = picture::draw(&fitted, &spec, globals).with_context(|| file.clone())?;
+    if let Some(list) = &sources
+        && !args.paths_to.is_empty()
+    {
+        let sources = geodesic::sources(&surface, std::slice::from_ref(list), &[])
+            .with_context(|| file.clone())?;
+        let paths = geodesic::paths(&surface, &sources, &args.paths_to, globals)
+            .with_context(|| file.clone())?;
+        drawing.glyphs.extend(path_glyphs(mesh, &paths));
+    }
     draw_png(&drawing, &options(args, title), &args.out, globals).with_context(|| file.clone())
+}
+
+/// Shortest paths as segments: each segment of a polyline is a cross with one axis (the
+/// renderer's glyphs are the one line primitive a scene takes).
+fn path_glyphs(
+    mesh: &dg_mesh::TriMesh<f64>,
+    paths: &[dg_geodesic::GeodesicPath<f64>],
+) -> Vec<Glyph> {
+    let mut glyphs = Vec::new();
+    for path in paths {
+        let x = path.positions(mesh);
+        for s in x.windows(2) {
+            let mid = (s[0] + s[1]) * 0.5;
+            let half = (s[1] - s[0]) * 0.5;
+            glyphs.push(Glyph::cross(
+                [mid.x, mid.y, mid.z],
+                [[half.x, half.y, half.z], [0.0; 3]],
+            ));
+        }
+    }
+    glyphs
 }
