@@ -108,6 +108,18 @@ fn every_file_of_the_malformed_corpus_is_a_one_line_input_error() {
             continue;
         }
         let name = path.file_name().unwrap().to_str().unwrap().to_string();
+        // Defects the repair stage mends: repaired with a note by default, refused by --strict.
+        if ["bowtie.obj", "flipped.off", "non_manifold_edge.obj"].contains(&name.as_str()) {
+            let o = dg(&["geodesic", s(&path), "--source", "0"]);
+            ok(&o);
+            assert!(stderr(&o).contains("dg: note: "), "{name}: {}", stderr(&o));
+            bad_input(
+                &dg(&["geodesic", s(&path), "--source", "0", "--strict"]),
+                &[&name],
+            );
+            checked += 1;
+            continue;
+        }
         bad_input(&dg(&["info", s(&path)]), &[&name]);
         bad_input(&dg(&["geodesic", s(&path), "--source", "0"]), &[&name]);
         bad_input(&dg(&["curvature", s(&path)]), &[&name]);

@@ -113,17 +113,18 @@ fn geodesic_distance_on_a_sphere_has_a_unit_tangent_gradient() {
 }
 
 #[test]
-fn a_field_on_a_disconnected_mesh_needs_every_vertex_reachable() {
+fn a_field_on_a_disconnected_mesh_has_nan_rows_where_no_source_reaches() {
     let dir = tempfile::tempdir().unwrap();
     let (mut p, mut f) = octahedron();
     let (q, g) = octahedron();
     p.extend(q.iter().map(|x| [x[0] + 5.0, x[1], x[2]]));
     f.extend(g.iter().map(|t| t.map(|v| v + 6)));
     let mesh = write_obj(dir.path(), "two.obj", &p, &f);
-    bad_input(
-        &dg(&["field", s(&mesh), "--geodesic", "0"]),
-        &["two.obj", "not connected"],
-    );
+    let o = dg(&["field", s(&mesh), "--geodesic", "0"]);
+    let c = parse_csv(&ok(&o), HEADER);
+    assert!(c[3][..6].iter().all(|x| x.is_finite()));
+    assert!(c[3][6..].iter().all(|x| x.is_nan()));
+    assert!(stderr(&o).contains("not connected"), "{}", stderr(&o));
 }
 
 #[test]

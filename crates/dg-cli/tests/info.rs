@@ -76,8 +76,11 @@ fn two_components_and_an_isolated_vertex_are_reported() {
     p.push([9.0, 9.0, 9.0]);
     let path = write_obj(dir.path(), "two.obj", &p, &f);
     let out = ok(&dg(&["info", s(&path)]));
-    assert_eq!(field(&out, "components"), "3");
+    // Repair drops the vertex on no face (and says so); the mesh has the two octahedra.
+    assert_eq!(field(&out, "input vertices"), "13");
+    assert_eq!(field(&out, "vertices"), "12");
+    assert_eq!(field(&out, "repair"), "1");
+    assert!(out.contains("vertex 12"), "{out}");
+    assert_eq!(field(&out, "components"), "2");
     assert!(field(&out, "genus").starts_with("undefined"));
-    assert_eq!(field(&out, "warnings"), "1");
-    assert!(out.contains("1 isolated vertices: 12"), "{out}");
 }

@@ -66,7 +66,14 @@ fn on_a_face(path: &Path) -> Vec<bool> {
 }
 
 const REAL: [&str; 8] = [
-    "alligator", "beetle", "cow", "homer", "rocker-arm", "suzanne", "teapot", "woody",
+    "alligator",
+    "beetle",
+    "cow",
+    "homer",
+    "rocker-arm",
+    "suzanne",
+    "teapot",
+    "woody",
 ];
 
 fn real_model(name: &str) {
@@ -83,7 +90,10 @@ fn real_model(name: &str) {
     if lines.is_empty() {
         assert!(out.contains("repair: none"), "{name}: {out}");
     } else {
-        assert!(out.contains(&format!("repair: {}", lines.len())), "{name}: {out}");
+        assert!(
+            out.contains(&format!("repair: {}", lines.len())),
+            "{name}: {out}"
+        );
         for l in &lines {
             assert!(out.contains(l.as_str()), "{name}: {l}");
         }
@@ -97,7 +107,11 @@ fn real_model(name: &str) {
     let h = column(&text, "x,y,z", "H");
     assert_eq!(k.len(), n_input, "{name}: rows");
     for i in 0..n_input {
-        assert_eq!(used[i], k[i].is_finite() && h[i].is_finite(), "{name}: vertex {i}");
+        assert_eq!(
+            used[i],
+            k[i].is_finite() && h[i].is_finite(),
+            "{name}: vertex {i}"
+        );
     }
 
     // geodesic: finite exactly in the source's component, 0 at the source.
@@ -116,7 +130,10 @@ fn real_model(name: &str) {
     }
     let unreachable = d.iter().any(|x| !x.is_finite());
     let distance_note = notes(&o).iter().any(|n| n.contains("not connected"));
-    assert_eq!(unreachable, distance_note, "{name}: one note iff rows are not finite");
+    assert_eq!(
+        unreachable, distance_note,
+        "{name}: one note iff rows are not finite"
+    );
 
     // field --geodesic: succeeds even with other components, the value is the distance.
     let o = dg(&[
@@ -132,7 +149,10 @@ fn real_model(name: &str) {
     assert_eq!(f.len(), n_input);
     for i in 0..n_input {
         if d[i].is_finite() {
-            assert!(f[i].is_nan() || (f[i] - d[i]).abs() <= 1e-9 * (1.0 + d[i]), "{name}: {i}");
+            assert!(
+                f[i].is_nan() || (f[i] - d[i]).abs() <= 1e-9 * (1.0 + d[i]),
+                "{name}: {i}"
+            );
         } else {
             assert!(f[i].is_nan(), "{name}: vertex {i} with distance {}", d[i]);
         }
@@ -182,7 +202,11 @@ fn the_welded_unit_sphere_soup_has_unit_gaussian_curvature_at_every_row() {
     let path = nasty("sphere_soup.obj");
     let o = dg(&["curvature", s(&path)]);
     let text = ok(&o);
-    assert!(notes(&o).iter().any(|n| n.contains("weld")), "{:?}", notes(&o));
+    assert!(
+        notes(&o).iter().any(|n| n.contains("weld")),
+        "{:?}",
+        notes(&o)
+    );
     let soup = read_polygon_soup::<f64>(&path).unwrap().soup;
     let k = column(&text, "x,y,z", "K");
     let x = column(&text, "x,y,z", "x");
@@ -210,9 +234,22 @@ fn strict_refuses_a_soup_and_the_weld_flags_change_the_welding() {
     let o = dg(&["geodesic", s(&path), "--source", "0", "--weld", "1e-9"]);
     let d = column(&ok(&o), "distance", "distance");
     assert!(d.iter().all(|x| x.is_finite()));
-    bad_usage(&dg(&["geodesic", s(&path), "--source", "0", "--weld", "-1"]));
     bad_usage(&dg(&[
-        "geodesic", s(&path), "--source", "0", "--weld", "0.1", "--no-weld",
+        "geodesic",
+        s(&path),
+        "--source",
+        "0",
+        "--weld",
+        "-1",
+    ]));
+    bad_usage(&dg(&[
+        "geodesic",
+        s(&path),
+        "--source",
+        "0",
+        "--weld",
+        "0.1",
+        "--no-weld",
     ]));
 }
 
@@ -232,10 +269,18 @@ fn samples_on_a_flipped_input_face_are_the_same_points() {
     let soup = read_polygon_soup::<f64>(&path).unwrap().soup;
     let dir = tempfile::tempdir().unwrap();
     let (a, b) = (0.2, 0.7);
-    let at = write_text(dir.path(), "at.csv", &format!("face,alpha,beta\n5,{a},{b}\n"));
+    let at = write_text(
+        dir.path(),
+        "at.csv",
+        &format!("face,alpha,beta\n5,{a},{b}\n"),
+    );
     let o = dg(&["curvature", s(&path), "--at", s(&at), "--method", "linear"]);
     let text = ok(&o);
-    assert!(notes(&o).iter().any(|n| n.contains("flip") || n.contains("orient")));
+    assert!(
+        notes(&o)
+            .iter()
+            .any(|n| n.contains("flip") || n.contains("orient"))
+    );
     let corners = soup.polygon(5);
     let w = [1.0 - a - b, a, b];
     for (axis, name) in ["x", "y", "z"].iter().enumerate() {
@@ -243,12 +288,29 @@ fn samples_on_a_flipped_input_face_are_the_same_points() {
         let want: f64 = (0..3)
             .map(|k| w[k] * soup.positions()[corners[k] as usize][axis])
             .sum();
-        assert!((got - want).abs() < round_off(1.0), "{name}: {got} vs {want}");
+        assert!(
+            (got - want).abs() < round_off(1.0),
+            "{name}: {got} vs {want}"
+        );
     }
     // dg sample's points are on the input's faces too: read back, they are points of the input.
     let samples = dir.path().join("s.csv");
-    ok(&dg(&["sample", s(&path), "--regular", "2", "-o", s(&samples)]));
-    let o = dg(&["curvature", s(&path), "--at", s(&samples), "--method", "linear"]);
+    ok(&dg(&[
+        "sample",
+        s(&path),
+        "--regular",
+        "2",
+        "-o",
+        s(&samples),
+    ]));
+    let o = dg(&[
+        "curvature",
+        s(&path),
+        "--at",
+        s(&samples),
+        "--method",
+        "linear",
+    ]);
     let text = ok(&o);
     let table = std::fs::read_to_string(&samples).unwrap();
     let face = column(&table, "face", "face");
@@ -258,7 +320,9 @@ fn samples_on_a_flipped_input_face_are_the_same_points() {
     for i in 0..face.len() {
         let c = soup.polygon(face[i] as usize);
         let w = [1.0 - alpha[i] - beta[i], alpha[i], beta[i]];
-        let want: f64 = (0..3).map(|k| w[k] * soup.positions()[c[k] as usize].x).sum();
+        let want: f64 = (0..3)
+            .map(|k| w[k] * soup.positions()[c[k] as usize].x)
+            .sum();
         assert!((x[i] - want).abs() < round_off(1.0), "sample {i}");
     }
 }
@@ -292,8 +356,18 @@ fn unreachable_vertices_give_nan_rows_and_one_note() {
     );
     let png = dir.path().join("g.png");
     let o = dg(&[
-        "render", s(&path), "--quantity", "geodesic:0", "--subdivisions", "1", "--size",
-        "64x48", "--fit", "paper", "-o", s(&png),
+        "render",
+        s(&path),
+        "--quantity",
+        "geodesic:0",
+        "--subdivisions",
+        "1",
+        "--size",
+        "64x48",
+        "--fit",
+        "paper",
+        "-o",
+        s(&png),
     ]);
     ok(&o);
     // The unreferenced vertex: a NaN curvature row, the others finite.
@@ -331,7 +405,11 @@ fn disagreeing_welded_values_take_their_mean() {
     let oa = dg(&["field", s(&path), "--values", s(&a)]);
     let ob = dg(&["field", s(&path), "--values", s(&b)]);
     let (ta, tb) = (ok(&oa), ok(&ob));
-    assert!(notes(&ob).iter().any(|n| n.contains("mean")), "{:?}", notes(&ob));
+    assert!(
+        notes(&ob).iter().any(|n| n.contains("mean")),
+        "{:?}",
+        notes(&ob)
+    );
     assert!(!notes(&oa).iter().any(|n| n.contains("mean")));
     for name in ["f", "gx", "laplacian"] {
         let (fa, fb) = (column(&ta, "x,y,z,f", name), column(&tb, "x,y,z,f", name));
@@ -356,7 +434,14 @@ fn outputs_that_are_inputs_are_refused_before_any_work() {
         vec!["geodesic", s(&ply), "--source", "0", "-o", s(&other)],
         vec!["field", s(&ply), "--geodesic", "0", "-o", s(&other)],
         vec!["repair", s(&ply), "-o", s(&other)],
-        vec!["reconstruct", s(&ply), "--subdivisions", "1", "-o", s(&other)],
+        vec![
+            "reconstruct",
+            s(&ply),
+            "--subdivisions",
+            "1",
+            "-o",
+            s(&other),
+        ],
     ] {
         let o = dg(&args);
         bad_usage(&o);
@@ -368,8 +453,6 @@ fn outputs_that_are_inputs_are_refused_before_any_work() {
     let o = dg(&["field", s(&mesh), "--values", s(&csv), "-o", s(&csv)]);
     bad_usage(&o);
     assert_eq!(std::fs::read_to_string(&csv).unwrap(), "1\n2\n3\n4\n5\n6\n");
-    let o = dg(&["sample", s(&mesh), "--regular", "1", "-o", s(&csv)]);
-    bad_usage(&o);
     let o = dg(&["render", s(&mesh), "--values", s(&csv), "-o", s(&csv)]);
     bad_usage(&o);
 }
@@ -406,7 +489,12 @@ fn failed_runs_and_failed_writes_leave_the_old_file_intact() {
 #[test]
 fn dg_repair_writes_the_repaired_mesh_and_its_report() {
     let dir = tempfile::tempdir().unwrap();
-    for name in ["sphere_soup.obj", "duplicate_face.obj", "fin.obj", "octagon.obj"] {
+    for name in [
+        "sphere_soup.obj",
+        "duplicate_face.obj",
+        "fin.obj",
+        "octagon.obj",
+    ] {
         let path = nasty(name);
         let out = dir.path().join(format!("{name}.ply"));
         let o = dg(&["repair", s(&path), "-o", s(&out)]);
@@ -415,11 +503,12 @@ fn dg_repair_writes_the_repaired_mesh_and_its_report() {
         for l in r.repaired.report.lines() {
             assert!(text.contains(&l), "{name}: {l}");
         }
-        // The written mesh is the repaired one, and it is clean for --strict.
+        // The written mesh is the repaired one, and it is clean for --strict (without welding:
+        // the copies of a cut edge or split vertex share their positions).
         let back = read_polygon_soup::<f64>(&out).unwrap().soup;
         assert_eq!(back.n_vertices(), r.repaired.mesh.n_vertices());
         assert_eq!(back.n_polygons(), r.repaired.mesh.n_faces());
-        let o = dg(&["curvature", s(&out), "--strict"]);
+        let o = dg(&["curvature", s(&out), "--strict", "--no-weld"]);
         ok(&o);
     }
 }
@@ -453,7 +542,14 @@ fn shortest_paths_on_a_plane_are_straight_and_as_long_as_the_distance() {
     let list = targets.map(|t| t.to_string()).join(",");
     let csv = dir.path().join("paths.csv");
     let o = dg(&[
-        "geodesic", s(&mesh), "--source", "0", "--path-to", &list, "--paths-out", s(&csv),
+        "geodesic",
+        s(&mesh),
+        "--source",
+        "0",
+        "--path-to",
+        &list,
+        "--paths-out",
+        s(&csv),
     ]);
     let d = column(&ok(&o), "distance", "distance");
     let text = std::fs::read_to_string(&csv).unwrap();
@@ -464,7 +560,9 @@ fn shortest_paths_on_a_plane_are_straight_and_as_long_as_the_distance() {
         column(&text, "path,point", "z"),
     ];
     for (k, &t) in targets.iter().enumerate() {
-        let rows: Vec<usize> = (0..path_col.len()).filter(|&i| path_col[i] == k as f64).collect();
+        let rows: Vec<usize> = (0..path_col.len())
+            .filter(|&i| path_col[i] == k as f64)
+            .collect();
         let pt = |i: usize| [xs[0][i], xs[1][i], xs[2][i]];
         let first = pt(rows[0]);
         let last = pt(*rows.last().unwrap());
@@ -478,18 +576,43 @@ fn shortest_paths_on_a_plane_are_straight_and_as_long_as_the_distance() {
             let cross = a[0] * first[1] - a[1] * first[0];
             assert!(cross.abs() < round_off(1.0), "path {k} bends");
         }
-        assert!((length - d[t]).abs() < round_off(1.0), "path {k}: {length} vs {}", d[t]);
+        assert!(
+            (length - d[t]).abs() < round_off(1.0),
+            "path {k}: {length} vs {}",
+            d[t]
+        );
     }
     // OBJ polylines: one `l` line per path.
     let obj = dir.path().join("paths.obj");
     ok(&dg(&[
-        "geodesic", s(&mesh), "--source", "0", "--path-to", &list, "--paths-out", s(&obj),
+        "geodesic",
+        s(&mesh),
+        "--source",
+        "0",
+        "--path-to",
+        &list,
+        "--paths-out",
+        s(&obj),
     ]));
     let text = std::fs::read_to_string(&obj).unwrap();
     assert_eq!(text.lines().filter(|l| l.starts_with("l ")).count(), 3);
-    bad_usage(&dg(&["geodesic", s(&mesh), "--source", "0", "--path-to", "3"]));
     bad_usage(&dg(&[
-        "geodesic", s(&mesh), "--source", "0", "--path-to", "3", "--paths-out", "p.txt",
+        "geodesic",
+        s(&mesh),
+        "--source",
+        "0",
+        "--path-to",
+        "3",
+    ]));
+    bad_usage(&dg(&[
+        "geodesic",
+        s(&mesh),
+        "--source",
+        "0",
+        "--path-to",
+        "3",
+        "--paths-out",
+        "p.txt",
     ]));
 }
 
@@ -501,8 +624,18 @@ fn render_draws_the_paths() {
     let plain = dir.path().join("a.png");
     let with = dir.path().join("b.png");
     let base = [
-        "render", s(&mesh), "--quantity", "geodesic:0", "--view", "0,90", "--size", "96x96",
-        "--subdivisions", "1", "--fit", "paper",
+        "render",
+        s(&mesh),
+        "--quantity",
+        "geodesic:0",
+        "--view",
+        "0,90",
+        "--size",
+        "96x96",
+        "--subdivisions",
+        "1",
+        "--fit",
+        "paper",
     ];
     let mut a = base.to_vec();
     a.extend(["-o", s(&plain)]);
@@ -512,7 +645,11 @@ fn render_draws_the_paths() {
     ok(&dg(&b));
     let (_, _, pa) = decode_png(&plain);
     let (_, _, pb) = decode_png(&with);
-    let changed = pa.chunks(3).zip(pb.chunks(3)).filter(|(x, y)| x != y).count();
+    let changed = pa
+        .chunks(3)
+        .zip(pb.chunks(3))
+        .filter(|(x, y)| x != y)
+        .count();
     assert!(changed > 20, "the paths change {changed} pixels");
     let mut c = base.to_vec();
     c[3] = "K";

@@ -392,7 +392,9 @@ pub struct RepairFlags {
 fn weld_tolerance(text: &str) -> Result<f64, String> {
     match text.parse::<f64>() {
         Ok(t) if t.is_finite() && (0.0..1.0).contains(&t) => Ok(t),
-        _ => Err(format!("expected a tolerance in [0, 1) relative to the bounding-box diagonal, found {text:?}")),
+        _ => Err(format!(
+            "expected a tolerance in [0, 1) relative to the bounding-box diagonal, found {text:?}"
+        )),
     }
 }
 

@@ -16,7 +16,7 @@ use anyhow::{Context, Result};
 use dg_cli::input;
 use dg_cli::output::{OutputKind, write_csv};
 use dg_core::Vector3;
-use dg_mesh::io::{LoadReport, is_same_file, read_polygon_soup, write_atomically};
+use dg_mesh::io::{is_same_file, read_polygon_soup, write_atomically};
 use dg_mesh::repair::{RepairMaps, RepairOptions, RepairReport};
 use mesh_fit::FitPreset;
 use nearly_smooth::{Surface, SurfaceOptions};
@@ -45,13 +45,10 @@ pub fn repair_options() -> RepairOptions {
     REPAIR.get().copied().unwrap_or_default()
 }
 
-/// A mesh file read as it is: its vertices, its polygons (triangulated later) and what the
-/// reader did.
+/// A mesh file's own vertices (its polygons are in the surface's repair maps).
 pub struct Input {
     /// Positions of the file's vertices, in file order.
     pub positions: Vec<Vector3<f64>>,
-    /// What the reader did.
-    pub load: LoadReport,
 }
 
 /// Prints one `dg: note:` line per kind of repair (unless quiet).
@@ -82,7 +79,6 @@ pub fn open(
     let loaded = Progress::spin(globals, "reading mesh", || read_polygon_soup::<f64>(path))?;
     let input = Input {
         positions: loaded.soup.positions().to_vec(),
-        load: loaded.report,
     };
     let options = SurfaceOptions::default()
         .with_repair(repair_options())

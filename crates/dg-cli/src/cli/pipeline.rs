@@ -11,11 +11,11 @@ use dg_cli::input::Sample;
 use dg_core::PolynomialField;
 use dg_mesh::repair::RepairMaps;
 use dg_mesh::{SurfacePoint, TriMesh};
-use nearly_smooth::{FacePoint, Field, Surface};
 use mesh_blend::{
     BlendError, FaceCorners, Method as BlendMethod, PointEvaluation, SurfaceEvaluator,
 };
 use mesh_fit::{FitPreset, MeshFit, fit_mesh_with};
+use nearly_smooth::{FacePoint, Field, Surface};
 
 use super::Globals;
 use super::args::Method;
@@ -315,8 +315,24 @@ pub fn vertex_curvature(surface: &Surface<f64>, maps: &RepairMaps) -> Table {
                 });
             let (p, nn, d1, d2) = (c.position[i], c.normal[i], c.d1[i], c.d2[i]);
             Ok(vec![
-                p[0], p[1], p[2], nn[0], nn[1], nn[2], c.gaussian[i], c.mean[i], c.k1[i],
-                c.k2[i], d1[0], d1[1], d1[2], d2[0], d2[1], d2[2], metric[0], metric[1],
+                p[0],
+                p[1],
+                p[2],
+                nn[0],
+                nn[1],
+                nn[2],
+                c.gaussian[i],
+                c.mean[i],
+                c.k1[i],
+                c.k2[i],
+                d1[0],
+                d1[1],
+                d1[2],
+                d2[0],
+                d2[1],
+                d2[2],
+                metric[0],
+                metric[1],
                 metric[2],
             ])
         };
@@ -348,7 +364,11 @@ pub fn point_curvature(evaluations: &[Result<PointEvaluation<f64>, BlendError>])
 }
 
 /// The field's rows at `positions` from an evaluation of [`Surface`].
-fn field_table(positions: &[[f64; 3]], e: &nearly_smooth::FieldEvaluation<f64>, what: &str) -> Table {
+fn field_table(
+    positions: &[[f64; 3]],
+    e: &nearly_smooth::FieldEvaluation<f64>,
+    what: &str,
+) -> Table {
     let n = e.len();
     let mut table = Table::new(FIELD_COLUMNS.len(), n);
     let failed: std::collections::HashSet<usize> = e.failed.iter().copied().collect();
@@ -382,7 +402,11 @@ fn field_table(positions: &[[f64; 3]], e: &nearly_smooth::FieldEvaluation<f64>, 
 ///
 /// # Errors
 /// If the field is not one of `surface`'s (a programming error).
-pub fn vertex_field(surface: &Surface<f64>, maps: &RepairMaps, field: &Field<f64>) -> Result<Table> {
+pub fn vertex_field(
+    surface: &Surface<f64>,
+    maps: &RepairMaps,
+    field: &Field<f64>,
+) -> Result<Table> {
     let e = surface.field_at_vertices(field)?;
     Ok(field_table(&input_positions(surface, maps), &e, "vertex"))
 }

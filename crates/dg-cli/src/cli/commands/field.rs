@@ -46,7 +46,9 @@ pub fn field_values(
                 .map_err(|e| e.context(file.to_string()))?;
             geodesic::distances(surface, &sources, file, globals)
         }
-        (None, None) => Err(usage("a field is needed (--values FILE or --geodesic V[,V...])")),
+        (None, None) => Err(usage(
+            "a field is needed (--values FILE or --geodesic V[,V...])",
+        )),
     }
 }
 

@@ -121,7 +121,10 @@ pub fn paths(
     let n = surface.n_vertices();
     let on_mesh = mesh_sources(mesh, maps, sources)?;
     let field = Progress::spin(globals, "geodesic paths", || {
-        GeodesicSolver::new(mesh).solve(&on_mesh, &GeodesicOptions::default().with_keep_windows(true))
+        GeodesicSolver::new(mesh).solve(
+            &on_mesh,
+            &GeodesicOptions::default().with_keep_windows(true),
+        )
     })?;
     let mut out = Vec::new();
     let mut skipped = Vec::new();
@@ -198,7 +201,9 @@ pub fn run(args: &GeodesicArgs, globals: Globals) -> Result<()> {
         if let Some(o) = &args.out
             && std::path::Path::new(o) == out.as_path()
         {
-            return Err(usage(format!("{name}: -o and --paths-out name the same file")));
+            return Err(usage(format!(
+                "{name}: -o and --paths-out name the same file"
+            )));
         }
     }
     let file = args.mesh.display().to_string();
@@ -208,7 +213,8 @@ pub fn run(args: &GeodesicArgs, globals: Globals) -> Result<()> {
         sources(&surface, &args.source, &args.source_point).with_context(|| file.clone())?;
     let d = distances(&surface, &sources, &file, globals)?;
     if let Some(out) = &args.paths_out {
-        let paths = paths(&surface, &sources, &args.path_to, globals).with_context(|| file.clone())?;
+        let paths =
+            paths(&surface, &sources, &args.path_to, globals).with_context(|| file.clone())?;
         let mesh = surface.mesh();
         if OutputKind::of(&out.display().to_string()) == OutputKind::Obj {
             mesh_io::write_file(out, |w| write_paths_obj(w, mesh, &paths))?;

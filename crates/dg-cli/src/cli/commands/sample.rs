@@ -45,7 +45,9 @@ pub fn write_samples(out: &str, maps: &RepairMaps, points: &[SurfacePoint<f64>])
         let mut lock = stdout.lock();
         write_csv(&mut lock, &names, &columns).context("standard output")?;
     } else {
-        mesh_io::write_file(std::path::Path::new(out), |w| write_csv(w, &names, &columns))?;
+        mesh_io::write_file(std::path::Path::new(out), |w| {
+            write_csv(w, &names, &columns)
+        })?;
     }
     Ok(())
 }
