@@ -656,3 +656,36 @@ fn render_draws_the_paths() {
     c.extend(["--paths-to", "48", "-o", s(&with)]);
     bad_usage(&dg(&c));
 }
+
+#[test]
+fn path_points_are_on_the_input_faces_of_a_flipped_file() {
+    let path = nasty("flipped_face.obj");
+    let soup = read_polygon_soup::<f64>(&path).unwrap().soup;
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("p.csv");
+    let to: Vec<String> = (1..soup.n_vertices()).map(|v| v.to_string()).collect();
+    ok(&dg(&[
+        "geodesic",
+        s(&path),
+        "--source",
+        "0",
+        "--path-to",
+        &to.join(","),
+        "--paths-out",
+        s(&csv),
+    ]));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let col = |n: &str| column(&text, "path,point", n);
+    let (face, b) = (col("face"), [col("b0"), col("b1"), col("b2")]);
+    let x = [col("x"), col("y"), col("z")];
+    assert!(face.contains(&5.0), "some path crosses the flipped face");
+    for i in 0..face.len() {
+        let c = soup.polygon(face[i] as usize);
+        for axis in 0..3 {
+            let want: f64 = (0..3)
+                .map(|k| b[k][i] * soup.positions()[c[k] as usize][axis])
+                .sum();
+            assert!((x[axis][i] - want).abs() < round_off(1.0), "row {i}");
+        }
+    }
+}
