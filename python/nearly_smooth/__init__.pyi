@@ -1,7 +1,7 @@
 """Type stubs of nearly_smooth (the compiled module nearly_smooth._nearly_smooth)."""
 
 import os
-from typing import Dict, Optional, Tuple
+from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
 import numpy.typing as npt
@@ -58,6 +58,11 @@ class Surface:
     def n_vertices(self) -> int: ...
     @property
     def n_faces(self) -> int: ...
+    @property
+    def repair_report(self) -> List[str]: ...
+    @property
+    def mesh(self) -> Tuple[FloatArray, IntArray]: ...
+    def repair_maps(self) -> Dict[str, npt.NDArray[Any]]: ...
     @property
     def fit(self) -> Optional[str]: ...
     def vertex_curvature(self) -> Dict[str, FloatArray]:

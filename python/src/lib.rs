@@ -536,6 +536,66 @@ impl PySurface {
         self.inner.n_faces()
     }
 
+    /// What repair did to the input, one line per kind of repair (empty for a valid
+    /// manifold mesh): the notes ``dg`` prints.
+    #[getter]
+    fn repair_report(&self) -> Vec<String> {
+        self.inner
+            .repair_report()
+            .map(|r| r.lines())
+            .unwrap_or_default()
+    }
+
+    /// The repaired mesh the surface computes on: ``(vertices (p, 3), faces (q, 3))``.
+    #[getter]
+    fn mesh<'py>(&self, py: Python<'py>) -> PyResult<MeshArrays<'py>> {
+        let mesh = self.inner.mesh();
+        let positions: Vec<[f64; 3]> = mesh.positions().iter().map(|p| [p.x, p.y, p.z]).collect();
+        let faces: Vec<[i64; 3]> = mesh.faces().iter().map(|f| f.map(i64::from)).collect();
+        let m = faces.len();
+        let faces = Array2::from_shape_vec((m, 3), faces.into_flattened())
+            .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+        Ok((rows_array(py, positions)?, faces.into_pyarray(py)))
+    }
+
+    /// The maps between the input and ``mesh``: ``"input_to_mesh"`` ``(n,)`` (the mesh vertex
+    /// of each input vertex, its primary copy when split; -1 for a vertex on no face),
+    /// ``"mesh_to_input"`` ``(p,)``, ``"face_to_mesh"`` ``(m,)`` (the mesh face of each input
+    /// triangle; -1 when dropped as degenerate) and ``"face_flipped"`` ``(m,)`` bool.
+    fn repair_maps<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        let n = self.inner.n_vertices();
+        let m = self.inner.n_faces();
+        let (to_mesh, to_input, faces, flipped): (Vec<i64>, Vec<i64>, Vec<i64>, Vec<bool>) =
+            match self.inner.repair_maps() {
+                Some(maps) => (
+                    (0..n)
+                        .map(|i| maps.mesh_vertex(i).map_or(-1, |v| v.index() as i64))
+                        .collect(),
+                    (0..maps.n_mesh_vertices())
+                        .map(|v| maps.input_vertex(nearly_smooth::mesh::VertexId(v as u32)) as i64)
+                        .collect(),
+                    (0..m)
+                        .map(|t| maps.triangle_to_face(t).map_or(-1, |f| f.face.index() as i64))
+                        .collect(),
+                    (0..m)
+                        .map(|t| maps.triangle_to_face(t).is_some_and(|f| f.is_flipped()))
+                        .collect(),
+                ),
+                None => (
+                    (0..n as i64).collect(),
+                    (0..n as i64).collect(),
+                    (0..m as i64).collect(),
+                    vec![false; m],
+                ),
+            };
+        d.set_item("input_to_mesh", to_mesh.into_pyarray(py))?;
+        d.set_item("mesh_to_input", to_input.into_pyarray(py))?;
+        d.set_item("face_to_mesh", faces.into_pyarray(py))?;
+        d.set_item("face_flipped", flipped.into_pyarray(py))?;
+        Ok(d)
+    }
+
     /// The fit preset's name (``None`` for custom options).
     #[getter]
     fn fit(&self) -> Option<&'static str> {
