@@ -53,6 +53,31 @@ pub enum MeshError {
         /// Number of vertices of the mesh.
         n_vertices: usize,
     },
+    /// A face given to [`crate::TriMesh::try_from_arrays`] holds a negative index.
+    #[error("{face}, corner {corner}, holds the negative vertex index {index}")]
+    NegativeIndex {
+        /// The offending face.
+        face: FaceId,
+        /// Corner (0, 1 or 2).
+        corner: usize,
+        /// The index given.
+        index: i128,
+    },
+    /// A face given to [`crate::TriMesh::try_from_arrays`] holds an index that does not fit
+    /// 32-bit ids (and so is past the last vertex).
+    #[error(
+        "{face}, corner {corner}, refers to vertex index {index}, but there are only {n_vertices} vertices"
+    )]
+    IndexTooLarge {
+        /// The offending face.
+        face: FaceId,
+        /// Corner (0, 1 or 2).
+        corner: usize,
+        /// The index given.
+        index: i128,
+        /// Number of vertices.
+        n_vertices: usize,
+    },
     /// A face uses the same vertex twice (a degenerate "triangle" with an edge of no length).
     #[error("{face} uses vertex {index} more than once")]
     RepeatedIndex {

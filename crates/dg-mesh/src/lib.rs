@@ -22,7 +22,13 @@
 //!   Step 1). [`RingStencils`] gives the k-ring stencils (k = 1, 2, 3, capped at very high
 //!   valence) and [`TangentFrame`] the tangent-plane domain (projections onto the plane of the
 //!   area-weighted vertex normal) of the degree-4 jet fits.
-//! - **Files.** [`io`] reads OBJ, PLY, OFF and STL and writes OBJ and PLY.
+//! - **Repairing real files.** [`repair()`] turns a [`PolygonSoup`] (what a file holds) into a
+//!   manifold, consistently oriented [`TriMesh`] — triangulating polygons inside themselves,
+//!   welding, dropping degenerate and duplicate faces, orienting, cutting non-manifold edges,
+//!   splitting non-manifold vertices — with a [`RepairReport`] and the [`RepairMaps`] between
+//!   input and mesh (see [`mod@repair`] for the pipeline and its guarantees).
+//! - **Files.** [`io`] reads OBJ, PLY, OFF and STL (as validated meshes, polygon soups, or
+//!   repaired meshes) and writes OBJ and PLY atomically.
 //! - **Test surfaces.** [`generators`] makes spheres, ellipsoids, tori, planar grids, planar
 //!   Delaunay meshes, cylinders and prisms, optionally jittered *within* the surface.
 //!

@@ -237,6 +237,57 @@ impl<T: Real> TriMesh<T> {
         })
     }
 
+    /// Validates plain arrays: positions as `[T; 3]` and faces with indices of any integer
+    /// type (`u32`, `i64`, `usize`, …), as they come from other libraries. Negative indices
+    /// and indices that do not fit `u32` are errors, not wrapped; then as [`try_new`](Self::try_new).
+    ///
+    /// # Errors
+    /// [`MeshError::NegativeIndex`], [`MeshError::IndexTooLarge`] and the errors of
+    /// [`try_new`](Self::try_new).
+    ///
+    /// ```
+    /// use dg_mesh::{MeshError, TriMesh};
+    /// let p = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
+    /// let mesh = TriMesh::try_from_arrays(&p, &[[0i64, 1, 2]])?;
+    /// assert_eq!(mesh.n_faces(), 1);
+    /// let err = TriMesh::try_from_arrays(&p, &[[0i64, -1, 2]]).unwrap_err();
+    /// assert!(matches!(err, MeshError::NegativeIndex { corner: 1, index: -1, .. }));
+    /// # Ok::<(), MeshError>(())
+    /// ```
+    pub fn try_from_arrays<I>(positions: &[[T; 3]], faces: &[[I; 3]]) -> Result<Self, MeshError>
+    where
+        I: Copy + TryInto<i128>,
+    {
+        let n = positions.len();
+        let mut converted = Vec::with_capacity(faces.len());
+        for (f, face) in faces.iter().enumerate() {
+            let mut out = [0u32; 3];
+            for (corner, &index) in face.iter().enumerate() {
+                let face_id = FaceId(u32::try_from(f).unwrap_or(u32::MAX));
+                let wide: i128 = index.try_into().unwrap_or(i128::MAX);
+                if wide < 0 {
+                    return Err(MeshError::NegativeIndex {
+                        face: face_id,
+                        corner,
+                        index: wide,
+                    });
+                }
+                out[corner] = u32::try_from(wide).map_err(|_| MeshError::IndexTooLarge {
+                    face: face_id,
+                    corner,
+                    index: wide,
+                    n_vertices: n,
+                })?;
+            }
+            converted.push(out);
+        }
+        let positions = positions
+            .iter()
+            .map(|p| Vector3::new(p[0], p[1], p[2]))
+            .collect();
+        Self::try_new(positions, converted)
+    }
+
     /// The same connectivity with new vertex positions (for example a rigid motion or a
     /// scaling); the topology is reused, the report recomputed.
     ///

@@ -432,6 +432,7 @@ real_tests!(
     unreferenced_vertices_are_removed_and_get_nan,
     a_valence_4000_fan_reads_clean,
     encodings_and_line_ends,
+    arrays_with_any_index_type_are_validated,
 );
 
 #[test]
@@ -564,4 +565,40 @@ fn a_closed_component_is_turned_outward() {
     let r = repair(soup, &defaults()).unwrap();
     assert_eq!(r.report.count(RepairKind::FacesFlipped), 4);
     assert_eq!(r.mesh.faces(), tet.faces());
+}
+
+fn arrays_with_any_index_type_are_validated<T: Real>() {
+    let p: Vec<[T; 3]> = [
+        [0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+    ]
+    .iter()
+    .map(|q| q.map(lit::<T>))
+    .collect();
+    let tet = [[0u8, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]];
+    let a = TriMesh::try_from_arrays(&p, &tet).unwrap();
+    let b = TriMesh::try_from_arrays(&p, &tet.map(|f| f.map(i64::from))).unwrap();
+    let c = TriMesh::try_from_arrays(&p, &tet.map(|f| f.map(usize::from))).unwrap();
+    assert_eq!(a.faces(), b.faces());
+    assert_eq!(a.faces(), c.faces());
+    assert_eq!(a.topology().euler_characteristic(), 2);
+    use dg_mesh::MeshError;
+    assert!(matches!(
+        TriMesh::try_from_arrays(&p, &[[0i32, 1, -2]]).unwrap_err(),
+        MeshError::NegativeIndex {
+            corner: 2,
+            index: -2,
+            ..
+        }
+    ));
+    assert!(matches!(
+        TriMesh::try_from_arrays(&p, &[[0u64, 1, 1 << 40]]).unwrap_err(),
+        MeshError::IndexTooLarge { corner: 2, .. }
+    ));
+    assert!(matches!(
+        TriMesh::try_from_arrays(&p, &[[0i64, 1, 4]]).unwrap_err(),
+        MeshError::IndexOutOfRange { index: 4, .. }
+    ));
 }

@@ -111,7 +111,9 @@ pub struct PoissonSamples<T: Real> {
 
 /// Poisson disk sampling (PS) by dart throwing: faces chosen with probability proportional to
 /// area, uniform points inside them, rejection of any dart closer than the radius to an accepted
-/// point (3D distance, spatial hash with cells of the radius). Deterministic for a given seed.
+/// point (3D distance, spatial hash with cells of the radius: an open-addressing table with
+/// per-cell point lists, O(1) per dart, so the cost is linear in the number of darts).
+/// Deterministic for a given seed.
 ///
 /// # Errors
 /// [`BlendError::InvalidParameter`] for a count of 0, a non-positive or non-finite radius,
@@ -174,12 +176,18 @@ pub fn poisson_disk_samples<T: Real>(
     let mut rng = ChaCha8Rng::seed_from_u64(options.seed);
     let mut points: Vec<SurfacePoint<T>> = Vec::new();
     let mut positions: Vec<[f64; 3]> = Vec::new();
+    let origin = {
+        let (lo, _) = mesh.bounding_box();
+        [to_f64(lo.x), to_f64(lo.y), to_f64(lo.z)]
+    };
+    let mut grid = CellGrid::new(count.unwrap_or(1024));
     'outer: loop {
-        let mut grid: HashMap<[i64; 3], Vec<usize>> = HashMap::new();
-        let cell = |p: &[f64; 3]| p.map(|x| (x / radius).floor() as i64);
+        let cell = |p: &[f64; 3]| [0, 1, 2].map(|k| ((p[k] - origin[k]) / radius).floor() as i64);
+        grid.clear();
         for (i, p) in positions.iter().enumerate() {
-            grid.entry(cell(p)).or_default().push(i);
+            grid.insert(CellGrid::key(cell(p)), i as u32);
         }
+        let r2 = radius * radius;
         let mut failures = 0;
         while failures < options.max_failures {
             if count.is_some_and(|n| points.len() >= n) {
@@ -202,22 +210,23 @@ pub fn poisson_disk_samples<T: Real>(
             'search: for dx in -1..=1 {
                 for dy in -1..=1 {
                     for dz in -1..=1 {
-                        if let Some(list) = grid.get(&[c[0] + dx, c[1] + dy, c[2] + dz]) {
-                            for &i in list {
-                                let p = &positions[i];
-                                let d2 = (0..3).map(|k| (p[k] - q[k]).powi(2)).sum::<f64>();
-                                if d2 < radius * radius {
-                                    ok = false;
-                                    break 'search;
-                                }
+                        let key = CellGrid::key([c[0] + dx, c[1] + dy, c[2] + dz]);
+                        let mut i = grid.head(key);
+                        while i != NO_POINT {
+                            let p = &positions[i as usize];
+                            let d2 = (0..3).map(|k| (p[k] - q[k]).powi(2)).sum::<f64>();
+                            if d2 < r2 {
+                                ok = false;
+                                break 'search;
                             }
+                            i = grid.next[i as usize];
                         }
                     }
                 }
             }
             if ok {
                 failures = 0;
-                grid.entry(c).or_default().push(positions.len());
+                grid.insert(CellGrid::key(c), positions.len() as u32);
                 positions.push(q);
                 points.push(SurfacePoint { face, bary });
             } else {
@@ -231,6 +240,105 @@ pub fn poisson_disk_samples<T: Real>(
     }
     points.sort_by_key(|p| p.face);
     Ok(PoissonSamples { points, radius })
+}
+
+/// End of a cell's list of points.
+const NO_POINT: u32 = u32::MAX;
+
+/// The spatial hash of the dart throwing: an open-addressing table from cell keys to the head
+/// of a per-cell linked list of points (`next`), no allocation per cell. A key packs the cell
+/// coordinates modulo 2²¹; cells that share a key only add candidates, every candidate's
+/// distance is still checked, so the packing never changes a result. Inserting and looking up a
+/// cell are O(1) expected, so sampling is linear in the number of darts.
+struct CellGrid {
+    keys: Vec<u64>,
+    heads: Vec<u32>,
+    next: Vec<u32>,
+    used: usize,
+}
+
+impl CellGrid {
+    const EMPTY: u64 = u64::MAX;
+
+    fn new(expected: usize) -> Self {
+        let slots = (2 * expected.max(16)).next_power_of_two();
+        CellGrid {
+            keys: vec![Self::EMPTY; slots],
+            heads: vec![NO_POINT; slots],
+            next: Vec::with_capacity(expected),
+            used: 0,
+        }
+    }
+
+    fn key(c: [i64; 3]) -> u64 {
+        const MASK: i64 = (1 << 21) - 1;
+        ((c[0] & MASK) as u64) | (((c[1] & MASK) as u64) << 21) | (((c[2] & MASK) as u64) << 42)
+    }
+
+    fn slot(&self, key: u64) -> usize {
+        let h = key.wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        (h >> 20) as usize & (self.keys.len() - 1)
+    }
+
+    fn clear(&mut self) {
+        self.keys.fill(Self::EMPTY);
+        self.heads.fill(NO_POINT);
+        self.next.clear();
+        self.used = 0;
+    }
+
+    fn head(&self, key: u64) -> u32 {
+        let mask = self.keys.len() - 1;
+        let mut s = self.slot(key);
+        loop {
+            match self.keys[s] {
+                k if k == key => return self.heads[s],
+                Self::EMPTY => return NO_POINT,
+                _ => s = (s + 1) & mask,
+            }
+        }
+    }
+
+    /// Adds point `i` (the next point: `i == next.len()`) to its cell.
+    fn insert(&mut self, key: u64, i: u32) {
+        if 2 * (self.used + 1) > self.keys.len() {
+            self.grow();
+        }
+        let mask = self.keys.len() - 1;
+        let mut s = self.slot(key);
+        loop {
+            if self.keys[s] == key {
+                break;
+            }
+            if self.keys[s] == Self::EMPTY {
+                self.keys[s] = key;
+                self.used += 1;
+                break;
+            }
+            s = (s + 1) & mask;
+        }
+        debug_assert_eq!(i as usize, self.next.len());
+        self.next.push(self.heads[s]);
+        self.heads[s] = i;
+    }
+
+    fn grow(&mut self) {
+        let keys = std::mem::take(&mut self.keys);
+        let heads = std::mem::take(&mut self.heads);
+        self.keys = vec![Self::EMPTY; 2 * keys.len()];
+        self.heads = vec![NO_POINT; 2 * heads.len()];
+        let mask = self.keys.len() - 1;
+        for (k, h) in keys.into_iter().zip(heads) {
+            if k != Self::EMPTY {
+                let mut s = self.slot(k);
+                while self.keys[s] != Self::EMPTY {
+                    s = (s + 1) & mask;
+                }
+                self.keys[s] = k;
+                self.heads[s] = h;
+            }
+        }
+    }
 }
 
 /// A fine mesh whose vertices are blended positions of a regular tessellation (paper Fig. 2).

@@ -4,4 +4,5 @@ mod accuracy;
 mod exactness;
 mod global;
 mod laplacian;
+mod scale;
 mod support;
