@@ -276,8 +276,12 @@ impl CellGrid {
     }
 
     fn slot(&self, key: u64) -> usize {
-        let h = key.wrapping_mul(0x9e37_79b9_7f4a_7c15);
-        (h >> 20) as usize & (self.keys.len() - 1)
+        // splitmix64 finaliser: every key bit reaches every slot bit.
+        let mut h = key;
+        h = (h ^ (h >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        h = (h ^ (h >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        h ^= h >> 31;
+        h as usize & (self.keys.len() - 1)
     }
 
     fn clear(&mut self) {
