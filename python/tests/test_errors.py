@@ -28,7 +28,7 @@ def test_bad_meshes(build):
     raises("vertices: cannot be read", build, [[0, 0, 0], [1, 0]], F0)
     bad = F0.copy()
     bad[2, 1] = 9
-    raises("face 2, corner 1, refers to vertex index 9, but there are only 4 vertices", build, V0, bad)
+    raises("polygon 2 refers to vertex 9, but there are only 4 vertices", build, V0, bad)
     bad[2, 1] = -1
     raises("negative", build, V0, bad)
     nan = V0.copy()
@@ -36,8 +36,15 @@ def test_bad_meshes(build):
     raises("non-finite", build, nan, F0)
     raises("no faces", build, V0, np.zeros((0, 3), int))
     raises(r"faces must have shape \(m, 3\), got \(0,\)", build, V0, [])
-    raises("more than once", build, V0, [[0, 1, 1]])
-    raises("same direction", build, V0, [[0, 1, 2], [0, 1, 3]])
+    # A face with a repeated vertex is dropped by the repair; nothing is left of this one.
+    raises("no face is left", build, V0, [[0, 1, 1]])
+
+
+def test_defects_are_repaired_not_refused():
+    # Two faces running the same way along their shared edge: one is flipped, as dg does.
+    s = ns.Surface(V0, [[0, 1, 2], [0, 1, 3]])
+    assert any("flipped" in line for line in s.repair_report)
+    assert np.isfinite(ns.geodesic(V0, [[0, 1, 2], [0, 1, 3]], [0])).all()
 
 
 def test_bad_options():
