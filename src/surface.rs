@@ -150,6 +150,11 @@ impl<T: Real> Surface<T> {
         &self.mesh
     }
 
+    /// The corner table of the blend: every face's corners in the domains of the fit.
+    pub fn corners(&self) -> &FaceCorners<T> {
+        &self.corners
+    }
+
     /// The vertex fits (patches, per-vertex reports, fallbacks).
     pub fn fit(&self) -> &MeshFit<T> {
         &self.fit

@@ -4,6 +4,7 @@
 //! columns. [`Fitted`] (the evaluators of both methods over a mesh's fits) remains for the
 //! pictures and `dg demo`; [`Fitted::from_surface`] builds it from a surface's own fit.
 
+use std::borrow::Cow;
 use std::path::Path;
 
 use anyhow::{Context, Result};
@@ -54,10 +55,10 @@ impl From<Method> for BlendMethod {
 pub struct Fitted<'m> {
     /// The mesh.
     pub mesh: &'m TriMesh<f64>,
-    /// The vertex patches.
-    pub fit: MeshFit<f64>,
-    /// Polar coordinates of every face's corners, from the fit's domains.
-    pub corners: FaceCorners<f64>,
+    /// The vertex patches (borrowed from a `Surface`, or fitted here).
+    pub fit: Cow<'m, MeshFit<f64>>,
+    /// Every face's corners in the fit's domains.
+    pub corners: Cow<'m, FaceCorners<f64>>,
 }
 
 impl<'m> Fitted<'m> {
@@ -84,19 +85,21 @@ impl<'m> Fitted<'m> {
                 summary.n_failed
             );
         }
-        Ok(Self { mesh, fit, corners })
+        Ok(Self {
+            mesh,
+            fit: Cow::Owned(fit),
+            corners: Cow::Owned(corners),
+        })
     }
 
-    /// The evaluators over a surface's own fit (nothing is fitted again).
-    ///
-    /// # Errors
-    /// If the corner table cannot be built.
-    pub fn from_surface(surface: &'m Surface<f64>) -> Result<Self> {
-        let mesh = surface.mesh();
-        let fit = surface.fit().clone();
-        let corners = FaceCorners::from_patches(mesh, fit.patches(), fit.polar())
-            .context("cannot build the corner coordinates of the blending step")?;
-        Ok(Self { mesh, fit, corners })
+    /// The evaluators over a surface's own fit and corner table (borrowed: nothing is fitted,
+    /// copied or built again).
+    pub fn from_surface(surface: &'m Surface<f64>) -> Self {
+        Self {
+            mesh: surface.mesh(),
+            fit: Cow::Borrowed(surface.fit()),
+            corners: Cow::Borrowed(surface.corners()),
+        }
     }
 
     /// The evaluator of `method`.

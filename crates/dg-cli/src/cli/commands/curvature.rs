@@ -26,7 +26,7 @@ pub fn run(args: &CurvatureArgs, globals: Globals) -> Result<()> {
     let table = match (&samples, args.at.as_deref()) {
         (Some(samples), Some(at)) => {
             let points = pipeline::sample_points(&surface, samples, at)?;
-            let fitted = Fitted::from_surface(&surface).with_context(|| file.clone())?;
+            let fitted = Fitted::from_surface(&surface);
             let e = fitted
                 .evaluate(args.method, &points, &[], globals)
                 .with_context(|| file.clone())?;

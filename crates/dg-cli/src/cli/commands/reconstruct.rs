@@ -28,7 +28,7 @@ pub fn run(args: &ReconstructArgs, globals: Globals) -> Result<()> {
             "--subdivisions {k} gives more than {MAX_TRIANGLES} triangles on this mesh"
         )));
     }
-    let fitted = Fitted::from_surface(&surface).with_context(|| file.clone())?;
+    let fitted = Fitted::from_surface(&surface);
     let eval = fitted.evaluator(Method::Smooth)?;
     let rec = Progress::spin(globals, "reconstructing", || {
         reconstruct_mesh(&eval, k as usize)

@@ -128,7 +128,7 @@ pub fn run(args: &RenderArgs, globals: Globals) -> Result<()> {
             .unwrap_or_default(),
         (None, None) => String::new(),
     };
-    let fitted = Fitted::from_surface(&surface).with_context(|| file.clone())?;
+    let fitted = Fitted::from_surface(&surface);
     let spec = DrawSpec {
         method: args.method,
         scalar: Some(scalar),
