@@ -47,6 +47,7 @@ def dg() -> Path:
         if m.get("reason") == "compiler-artifact"
         and m["target"]["name"] == "dg"
         and m["target"]["kind"] == ["bin"]
+        and not m["profile"]["test"]  # the binary itself, not its unit-test harness
         and m.get("executable")
     ]
     assert binaries, "cargo built no dg binary"
