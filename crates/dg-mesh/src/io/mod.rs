@@ -15,7 +15,7 @@
 //! | STL | ASCII, binary | triangles; equal corners welded into one vertex | normals, attributes |
 //!
 //! Polygons with more than three corners are triangulated inside themselves (a fan when convex,
-//! ear clipping otherwise; see [`crate::repair`]) and counted in
+//! ear clipping otherwise; see [`mod@crate::repair`]) and counted in
 //! [`LoadReport::polygons_triangulated`]. [`read_polygon_soup`] and
 //! [`parse_polygon_soup_bytes`] return the polygons as read ([`LoadedSoup`]), and
 //! [`read_mesh_repaired`] repairs them into a manifold mesh ([`crate::repair()`]).
@@ -270,7 +270,7 @@ pub struct LoadedSoup<T> {
 
 impl<T: Real> LoadedSoup<T> {
     /// Triangulates the polygons inside themselves (fan when convex, else ear clipping; see
-    /// [`crate::repair`]) into the unvalidated triangles of a [`RawMesh`].
+    /// [`mod@crate::repair`]) into the unvalidated triangles of a [`RawMesh`].
     ///
     /// # Errors
     /// [`IoError::Repair`] with [`crate::RepairError::PolygonTooLarge`] for a non-convex polygon
