@@ -431,8 +431,17 @@ fn read_mesh<'py>(py: Python<'py>, path: std::path::PathBuf) -> PyResult<MeshArr
         parse_mesh_bytes::<f64>(&bytes, format, &path.display().to_string())
             .map_err(|e: IoError| value_error(e))
     })?;
-    let positions: Vec<[f64; 3]> = raw.positions.iter().map(|p| [p.x, p.y, p.z]).collect();
-    let faces: Vec<[i64; 3]> = raw.faces.iter().map(|f| f.map(i64::from)).collect();
+    mesh_arrays(py, &raw.positions, &raw.faces)
+}
+
+/// Positions and triangles as numpy arrays (float64 `(n, 3)`, int64 `(m, 3)`).
+fn mesh_arrays<'py>(
+    py: Python<'py>,
+    positions: &[nearly_smooth::core::Vector3<f64>],
+    faces: &[[u32; 3]],
+) -> PyResult<MeshArrays<'py>> {
+    let positions: Vec<[f64; 3]> = positions.iter().map(|p| [p.x, p.y, p.z]).collect();
+    let faces: Vec<[i64; 3]> = faces.iter().map(|f| f.map(i64::from)).collect();
     let m = faces.len();
     let faces = Array2::from_shape_vec((m, 3), faces.into_flattened())
         .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
@@ -550,12 +559,7 @@ impl PySurface {
     #[getter]
     fn mesh<'py>(&self, py: Python<'py>) -> PyResult<MeshArrays<'py>> {
         let mesh = self.inner.mesh();
-        let positions: Vec<[f64; 3]> = mesh.positions().iter().map(|p| [p.x, p.y, p.z]).collect();
-        let faces: Vec<[i64; 3]> = mesh.faces().iter().map(|f| f.map(i64::from)).collect();
-        let m = faces.len();
-        let faces = Array2::from_shape_vec((m, 3), faces.into_flattened())
-            .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
-        Ok((rows_array(py, positions)?, faces.into_pyarray(py)))
+        mesh_arrays(py, mesh.positions(), mesh.faces())
     }
 
     /// The maps between the input and ``mesh``: ``"input_to_mesh"`` ``(n,)`` (the mesh vertex
@@ -576,7 +580,10 @@ impl PySurface {
                         .map(|v| maps.input_vertex(nearly_smooth::mesh::VertexId(v as u32)) as i64)
                         .collect(),
                     (0..m)
-                        .map(|t| maps.triangle_to_face(t).map_or(-1, |f| f.face.index() as i64))
+                        .map(|t| {
+                            maps.triangle_to_face(t)
+                                .map_or(-1, |f| f.face.index() as i64)
+                        })
                         .collect(),
                     (0..m)
                         .map(|t| maps.triangle_to_face(t).is_some_and(|f| f.is_flipped()))

@@ -1,6 +1,6 @@
 //! Polar (discrete log-map) coordinates of vertex stars, and the 2-ring unfolding.
 //!
-//! # The rule (METHOD.md, Step 1)
+//! # The rule (docs/METHOD.md, step 1)
 //! For vertex `i` with CCW fan `fan[0..]` ([`Topology::vertex_fan`]) and star faces
 //! `face[m] = (i, fan[m], fan[m+1])`, let `φ_m` be the corner angle of `face[m]` at `i`
 //! ([`IntrinsicGeometry::corner_angle`]) and `Θ = Σ_m φ_m` the total angle. The neighbour

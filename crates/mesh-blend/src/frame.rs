@@ -5,7 +5,7 @@ use dg_mesh::{FaceId, TriMesh};
 
 /// The orthonormal frame of a face: `s = (v1 − v0)/|v1 − v0|`, `n = (v1−v0)×(v2−v0)` normalised,
 /// `t = n × s`. The blended patch at a point `p̄` of the face is parametrized over this frame
-/// with origin at `p̄` (METHOD.md, step 2).
+/// with origin at `p̄` (docs/METHOD.md, step 2).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TriangleFrame<T: Real> {
     /// Unit s-axis, along the first edge `v0 → v1`.

@@ -12,7 +12,7 @@
 //!
 //! Conventions (signs of `H`, `Δ`, orientation, world-space vectors) are those of `dg_core`.
 //!
-//! ## The construction (METHOD.md, step 2)
+//! ## The construction (docs/METHOD.md, step 2)
 //! For `p̄` in face `(v_0, v_1, v_2)` with weights `b`: the triangle frame has origin `p̄`,
 //! s-axis along `v_1 − v_0`, t-axis `n_t × s`. For each corner `c`:
 //! 1. `p̃_c = Σ_{m≠c} b_m u_m^(c)` (coordinates of the other corners in the domain of `c`:
