@@ -1,7 +1,8 @@
 """dg-geodesic side by side with pygeodesic (Kirsanov's MMP) in one run, on the same files.
 
 For each benchmark mesh the Rust timing example (crates/dg-geodesic/examples/geodesic_timing.rs,
-built in release) writes the mesh as OBJ and times one single-source propagation; then
+built in release) writes the mesh as OBJ and times one single-source propagation, on one thread
+and on the rayon pool (RAYON_NUM_THREADS sets its size; the peer has one thread); then
 pygeodesic times the same propagation on that OBJ in a fresh process (construction timed
 apart), then the Rust binary runs again. Ours is the best of its runs, the peer's the best of
 its runs; the ratio is taken within the same run, under the same machine load (printed from
@@ -99,21 +100,25 @@ def main():
             second = ours(spec, source, rep_ours)
             l1 = load()
             t = min(float(first["solve_s"]), float(second["solve_s"]))
+            tp = min(float(first["parallel_s"]), float(second["parallel_s"]))
             best = first if float(first["solve_s"]) <= float(second["solve_s"]) else second
             if p is None:
-                peer_s, ratio = f"> {a.peer_timeout:.0f} s (stopped)", f"> {a.peer_timeout / t:.1f}x"
+                peer_s = f"> {a.peer_timeout:.0f} s (stopped)"
+                ratio = f"> {a.peer_timeout / t:.1f}x"
+                ratio_p = f"> {a.peer_timeout / tp:.1f}x"
             else:
                 peer_s = f"{float(p['solve_s']):.3f} s"
                 ratio = f"{float(p['solve_s']) / t:.1f}x"
+                ratio_p = f"{float(p['solve_s']) / tp:.1f}x"
             rows.append(
-                f"| {name} | {best['faces']} | {t:.3f} s | {peer_s} | {ratio} | "
-                f"{float(best['propagated_per_face']):.1f} | {float(best['ns_per_window']):.0f} | "
-                f"{l0} / {l1} |"
+                f"| {name} | {best['faces']} | {t:.3f} s | {tp:.3f} s | {peer_s} | {ratio} | "
+                f"{ratio_p} | {float(best['propagated_per_face']):.1f} | "
+                f"{float(best['ns_per_window']):.0f} | {l0} / {l1} |"
             )
             print(rows[-1], file=sys.stderr)
-    print("| mesh | faces | ours (best) | pygeodesic (MMP) | ratio | windows propagated / face "
-          "| ns / window | load before / after |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| mesh | faces | ours, 1 thread | ours, pool | pygeodesic (MMP) | ratio, 1 thread "
+          "| ratio, pool | windows propagated / face | ns / window | load before / after |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(r)
 

@@ -8,12 +8,15 @@
 //! `MESH` is an OBJ path, `PATH@loopK` (that OBJ Loop-subdivided `K` times with
 //! `dg_mesh::generators::loop_subdivide`) or `strip:N` (the flat `1 × N` strip of `2N`
 //! right triangles). With `OUT.obj` the mesh is written there first (for the peer run).
-//! Prints one line `key=value ...`: faces, best wall time of the propagation (the solver's
-//! construction is timed apart), windows propagated per face and ns per propagated window.
+//! Prints one line `key=value ...`: faces, best wall time of the propagation on the calling
+//! thread (`solve_s`) and spread over the rayon pool (`parallel_s`; `RAYON_NUM_THREADS` sets
+//! its size), the solver's construction timed apart, windows propagated per face and ns per
+//! propagated window (of the one-thread run).
 
 use std::time::Instant;
 
-use dg_geodesic::{GeodesicOptions, GeodesicSolver, GeodesicSource};
+use dg_core::Parallelism;
+use dg_geodesic::{GeodesicError, GeodesicOptions, GeodesicSolver, GeodesicSource, GeodesicStats};
 use dg_mesh::{TriMesh, VertexId};
 
 fn load(spec: &str) -> Result<TriMesh<f64>, Box<dyn std::error::Error>> {
@@ -49,25 +52,31 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let solver = GeodesicSolver::new(&mesh);
     let build = t.elapsed().as_secs_f64();
     let sources = [GeodesicSource::Vertex(VertexId(source))];
-    let mut best = f64::INFINITY;
-    let mut stats = None;
-    for _ in 0..repeats.max(1) {
-        let t = Instant::now();
-        let field = solver.solve(&sources, &GeodesicOptions::default())?;
-        best = best.min(t.elapsed().as_secs_f64());
-        stats = Some(field.stats());
-    }
-    let s = stats.expect("one run");
+    let time = |parallelism: Parallelism| -> Result<(f64, GeodesicStats), GeodesicError> {
+        let options = GeodesicOptions::default().with_parallelism(parallelism);
+        let mut best = f64::INFINITY;
+        let mut stats = GeodesicStats::default();
+        for _ in 0..repeats.max(1) {
+            let t = Instant::now();
+            let field = solver.solve(&sources, &options)?;
+            best = best.min(t.elapsed().as_secs_f64());
+            stats = field.stats();
+        }
+        Ok((best, stats))
+    };
+    let (best, s) = time(Parallelism::Sequential)?;
+    let (parallel, _) = time(Parallelism::Rayon)?;
     let nf = mesh.n_faces() as f64;
     println!(
-        "faces={} build_s={build:.4} solve_s={best:.4} windows_created={} windows_propagated={} \
-         propagated_per_face={:.2} ns_per_window={:.1} peak_windows={}",
+        "faces={} build_s={build:.4} solve_s={best:.4} parallel_s={parallel:.4} windows_created={} windows_propagated={} \
+         propagated_per_face={:.2} ns_per_window={:.1} peak_windows={} rounds={}",
         mesh.n_faces(),
         s.windows_created,
         s.windows_propagated,
         s.windows_propagated as f64 / nf,
         best * 1e9 / s.windows_propagated.max(1) as f64,
-        s.peak_windows
+        s.peak_windows,
+        s.rounds
     );
     Ok(())
 }

@@ -34,6 +34,7 @@ pub enum GeodesicSource<T> {
 pub struct GeodesicOptions<T> {
     max_distance: Option<T>,
     keep_windows: bool,
+    parallelism: Parallelism,
 }
 
 impl<T> Default for GeodesicOptions<T> {
@@ -41,6 +42,7 @@ impl<T> Default for GeodesicOptions<T> {
         Self {
             max_distance: None,
             keep_windows: false,
+            parallelism: Parallelism::default(),
         }
     }
 }
@@ -63,6 +65,15 @@ impl<T: Copy> GeodesicOptions<T> {
         self
     }
 
+    /// Spread one propagation over the rayon pool ([`Parallelism::Rayon`], the default) or
+    /// keep it on the calling thread. The propagation works in rounds whose every phase
+    /// merges its results in a fixed order, so both give the same distances, windows and
+    /// statistics bit for bit, whatever the number of threads.
+    pub fn with_parallelism(mut self, parallelism: Parallelism) -> Self {
+        self.parallelism = parallelism;
+        self
+    }
+
     /// The distance cap, if any.
     pub fn max_distance(&self) -> Option<T> {
         self.max_distance
@@ -71,6 +82,11 @@ impl<T: Copy> GeodesicOptions<T> {
     /// Whether the windows are kept for queries inside faces and shortest paths.
     pub fn keep_windows(&self) -> bool {
         self.keep_windows
+    }
+
+    /// How one propagation uses threads.
+    pub fn parallelism(&self) -> Parallelism {
+        self.parallelism
     }
 }
 
@@ -91,6 +107,9 @@ pub struct GeodesicStats {
     pub pseudo_sources: usize,
     /// Vertices popped from the priority queue (batches processed).
     pub vertex_pops: usize,
+    /// Rounds of the propagation (each works the queue entries within half a mean edge
+    /// length of the smallest key at once; see [`GeodesicOptions::with_parallelism`]).
+    pub rounds: usize,
     /// Windows kept for [`GeodesicField::distance_at`] and paths (0 without
     /// [`GeodesicOptions::with_keep_windows`]).
     pub windows_stored: usize,
@@ -253,7 +272,13 @@ impl<T: Real> GeodesicSolver<T> {
                 }
             }
         }
-        let out = Run::new(&self.frames, options).execute(&vertex_sources, &point_sources);
+        let run = Run::new(&self.frames, options);
+        let out = match options.parallelism {
+            // On a thread of the pool, where handing the rounds' pieces to the other threads
+            // is cheap.
+            Parallelism::Rayon => rayon::scope(|_| run.execute(&vertex_sources, &point_sources)),
+            Parallelism::Sequential => run.execute(&vertex_sources, &point_sources),
+        };
         let kept = out.kept;
         let points = out.points;
         let windows = options.keep_windows.then(|| {

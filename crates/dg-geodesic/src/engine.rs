@@ -1,14 +1,56 @@
-//! The propagation engine: a vertex-oriented priority queue over per-half-edge lists of
-//! pending windows (see the crate docs for the rules).
+//! The propagation engine: a vertex-oriented priority queue over the pending windows of every
+//! vertex, worked in *rounds* (see the crate docs for the pruning rules).
+//!
+//! A round takes every queue entry whose key lies within [`BAND`] mean edge lengths of the
+//! smallest one, then
+//! 1. *crosses* (in parallel, one task per vertex): a popped vertex `c` sweeps the windows
+//!    waiting on the edges opposite it, updates `d(c)` and creates the children; a popped
+//!    pseudo-source emits its windows. Tasks own what they write (the windows and the best rays
+//!    of their own vertex); vertex distances only decrease, by an atomic minimum, so they end a
+//!    phase at the same values whatever the order of the writes;
+//! 2. *inserts* (in parallel, one task per range of vertex ids): each new window is trimmed by
+//!    the distances of its edge's endpoints, now fixed for the phase, and appended to the
+//!    pending windows of the vertex opposite its edge.
+//!
+//! Every decision reads state fixed at the start of its phase and writes state only its task
+//! owns, and the outputs are merged in task order, so the result does not depend on the
+//! number of threads: [`Parallelism::Sequential`] and [`Parallelism::Rayon`] agree bit for
+//! bit. Exactness does not depend on the order of work either (windows beaten later are
+//! re-trimmed, and pseudo-sources re-emit when their distance drops); working a band at once
+//! only lets a few windows cross a face before a shorter one arrives.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
+use std::sync::atomic::{AtomicU64, Ordering as MemoryOrder};
 
-use dg_core::{Real, lit, to_f64};
+use dg_core::{Parallelism, Real, lit, to_f64};
+use rayon::prelude::*;
 
 use crate::api::{GeodesicOptions, GeodesicStats};
 use crate::geometry::{Frames, NONE, rel_tol};
 use crate::window::{Face, Side, Window, child, dist2, min_width, trim_by_endpoints, trim_pair};
+
+/// Width of a round, in mean edge lengths: the keys popped together lie within this of the
+/// smallest.
+const BAND: f64 = 0.5;
+
+/// Tasks per piece of work handed to a thread in the crossing phase (a fixed size, so that
+/// the merge order does not depend on the number of threads).
+const TASKS_PER_PIECE: usize = 16;
+
+/// Emptied window lists (of up to `4 LIST_CAPACITY` windows) are kept for reuse by any vertex
+/// of the same insertion group, up to this many per group, so that the memory kept stays near
+/// that of the live windows.
+const POOLED_LISTS: usize = 512;
+
+/// Capacity of a new window list.
+const LIST_CAPACITY: usize = 8;
+
+/// New windows of a round below which they are inserted on the calling thread.
+const MIN_PARALLEL_INSERTS: usize = 256;
+
+/// Ranges of vertex ids inserted into in parallel.
+const INSERT_GROUPS: usize = 64;
 
 /// The best ray to the opposite corner of a half-edge so far.
 #[derive(Clone, Copy, Debug)]
@@ -64,6 +106,63 @@ fn key_of<T: Real>(d: T) -> u64 {
     to_f64(d).max(0.0).to_bits()
 }
 
+/// Vertex distances that only decrease, shared by the tasks of a phase: the bits of the
+/// non-negative `f64` values (ordered as integers), lowered by an atomic minimum, so that a
+/// phase ends with the minimum of everything written whatever the order of the writes.
+/// (`f32` distances are stored exactly as `f64`.)
+struct SharedDistances(Vec<AtomicU64>);
+
+impl SharedDistances {
+    fn new(n: usize) -> Self {
+        Self(
+            (0..n)
+                .map(|_| AtomicU64::new(f64::INFINITY.to_bits()))
+                .collect(),
+        )
+    }
+
+    #[inline(always)]
+    fn get<T: Real>(&self, v: u32) -> T {
+        lit(f64::from_bits(
+            self.0[v as usize].load(MemoryOrder::Relaxed),
+        ))
+    }
+
+    /// Lowers `d(v)` to `d`; true if that decreased it (NaN is ignored, negative rounding
+    /// noise is clamped to zero).
+    #[inline(always)]
+    fn lower<T: Real>(&self, v: u32, d: T) -> bool {
+        let d = to_f64(d);
+        if d.is_nan() {
+            return false;
+        }
+        let bits = d.max(0.0).to_bits();
+        let slot = &self.0[v as usize];
+        // Most offers do not lower the distance: a plain load settles them without the
+        // locked read-modify-write.
+        let mut current = slot.load(MemoryOrder::Relaxed);
+        while bits < current {
+            match slot.compare_exchange_weak(
+                current,
+                bits,
+                MemoryOrder::Relaxed,
+                MemoryOrder::Relaxed,
+            ) {
+                Ok(_) => return true,
+                Err(now) => current = now,
+            }
+        }
+        false
+    }
+
+    fn into_vec<T: Real>(self) -> Vec<T> {
+        self.0
+            .into_iter()
+            .map(|a| lit(f64::from_bits(a.into_inner())))
+            .collect()
+    }
+}
+
 /// A point source placed in one face: its position in the frame of the face's first
 /// half-edge.
 #[derive(Clone, Copy, Debug)]
@@ -78,89 +177,146 @@ pub(crate) struct FacePoint<T> {
 pub(crate) struct Outcome<T> {
     pub dist: Vec<T>,
     pub stats: GeodesicStats,
-    /// Propagated windows (only when kept), in order of propagation.
+    /// Propagated windows (only when kept).
     pub kept: Vec<Window<T>>,
     pub points: Vec<FacePoint<T>>,
+}
+
+/// What the tasks of a phase read and may lower.
+struct Context<'a, T> {
+    conn: &'a Frames<T>,
+    tol: T,
+    max_distance: T,
+    keep: bool,
+    dist: &'a SharedDistances,
+}
+
+/// What one piece of the crossing phase produces (merged in piece order).
+struct PieceOutput<T> {
+    /// New windows with the vertex opposite their edge.
+    children: Vec<(u32, Window<T>)>,
+    /// Indices of `children` by insertion group (`order[group_start[g]..group_start[g + 1]]`).
+    order: Vec<u32>,
+    group_start: [u32; INSERT_GROUPS + 1],
+    /// The emptied window lists of the crossed vertices, for reuse.
+    emptied: Vec<(u32, Vec<Window<T>>)>,
+    /// Pseudo-sources whose distance this piece lowered.
+    lowered: Vec<u32>,
+    /// Windows propagated (only when kept).
+    kept: Vec<Window<T>>,
+    stats: GeodesicStats,
+    scratch: Scratch<T>,
+}
+
+impl<T> PieceOutput<T> {
+    fn new() -> Self {
+        Self {
+            children: Vec::new(),
+            order: Vec::new(),
+            group_start: [0; INSERT_GROUPS + 1],
+            emptied: Vec::new(),
+            lowered: Vec::new(),
+            kept: Vec::new(),
+            stats: GeodesicStats::default(),
+            scratch: Scratch::default(),
+        }
+    }
+
+    /// Empties the outputs, keeping the buffers.
+    fn clear(&mut self) {
+        self.children.clear();
+        self.order.clear();
+        self.emptied.clear();
+        self.lowered.clear();
+        self.kept.clear();
+        self.stats = GeodesicStats::default();
+    }
+}
+
+/// One vertex popped in a round: a pseudo-source to emit from, or a vertex whose pending
+/// windows cross the faces opposite it (with the best rays of those edges).
+struct Task<'b, T> {
+    vertex: u32,
+    emit: Option<T>,
+    windows: Vec<Window<T>>,
+    barriers: &'b mut [Barrier<T>],
 }
 
 pub(crate) struct Run<'a, T> {
     conn: &'a Frames<T>,
     tol: T,
     max_distance: T,
-    dist: Vec<T>,
+    keep: bool,
+    parallelism: Parallelism,
+    /// Key width of a round.
+    band: f64,
+    /// Size of the vertex-id ranges of the insertion groups.
+    group_size: usize,
+    dist: SharedDistances,
+    /// Distance at the last emission of every vertex.
     emitted: Vec<T>,
-    /// Pending windows: an arena with a free list and one linked list per half-edge.
-    arena: Vec<Window<T>>,
-    link: Vec<u32>,
-    free: Vec<u32>,
-    head: Vec<u32>,
-    /// Propagated windows (only with `keep_windows`).
-    kept: Vec<Window<T>>,
+    /// Key of the last emission entry queued for every vertex.
+    queued: Vec<u64>,
+    /// Pending windows of every vertex: those on the edges opposite it.
+    pending: Vec<Vec<Window<T>>>,
+    /// Smallest key of the pending windows of every vertex (`u64::MAX`: none queued).
     pkey: Vec<u64>,
+    /// Ids given to the windows of every vertex so far (ids tell windows apart within the
+    /// vertex's pending list).
+    next_id: Vec<u32>,
+    /// The best ray to `c` through each edge opposite `c`, at `c`'s slots of `Frames::vout`.
     barrier: Vec<Barrier<T>>,
+    /// Emptied window lists for reuse, per insertion group.
+    pools: Vec<Vec<Vec<Window<T>>>>,
     heap: BinaryHeap<Entry>,
+    /// The entries popped for the next round: emissions `(v, σ)` and crossings.
+    emits: Vec<(u32, T)>,
+    batches: Vec<u32>,
+    /// Buffers kept from round to round.
+    spare: Vec<PieceOutput<T>>,
+    entries: Vec<Entry>,
     stats: GeodesicStats,
     alive: usize,
-    next_id: u32,
-    keep: bool,
+    kept: Vec<Window<T>>,
     points: Vec<FacePoint<T>>,
-    /// One half-edge's windows while they are checked pairwise.
-    scratch: Vec<Window<T>>,
-    /// The surviving windows of one vertex pop, with their crossing and distance to the
-    /// opposite corner.
-    batch: Vec<(Window<T>, T, T)>,
-    /// Indices of the sweep's open windows.
-    active: Vec<usize>,
 }
 
 impl<'a, T: Real> Run<'a, T> {
     pub fn new(conn: &'a Frames<T>, options: &GeodesicOptions<T>) -> Self {
         let inf = lit::<T>(f64::INFINITY);
         let nv = conn.n_vertices;
-        let nh = conn.he.len();
         Self {
             conn,
             tol: rel_tol::<T>(),
             max_distance: options.max_distance().unwrap_or(inf),
-            dist: vec![inf; nv],
+            keep: options.keep_windows(),
+            parallelism: options.parallelism(),
+            band: BAND * to_f64(conn.mean_length),
+            group_size: nv.div_ceil(INSERT_GROUPS).max(1),
+            dist: SharedDistances::new(nv),
             emitted: vec![inf; nv],
-            arena: Vec::new(),
-            link: Vec::new(),
-            free: Vec::new(),
-            head: vec![NONE; nh],
-            kept: Vec::new(),
+            queued: vec![u64::MAX; nv],
+            pending: (0..nv).map(|_| Vec::new()).collect(),
             pkey: vec![u64::MAX; nv],
+            next_id: vec![0; nv],
             barrier: vec![
                 Barrier {
                     z: T::zero(),
                     dist: inf,
                     owner: u32::MAX,
                 };
-                nh
+                conn.vout.len()
             ],
+            pools: (0..INSERT_GROUPS).map(|_| Vec::new()).collect(),
             heap: BinaryHeap::new(),
+            emits: Vec::new(),
+            batches: Vec::new(),
+            spare: Vec::new(),
+            entries: Vec::new(),
             stats: GeodesicStats::default(),
             alive: 0,
-            next_id: 0,
-            keep: options.keep_windows(),
+            kept: Vec::new(),
             points: Vec::new(),
-            scratch: Vec::new(),
-            batch: Vec::new(),
-            active: Vec::new(),
-        }
-    }
-
-    #[inline]
-    fn update_vertex(&mut self, v: u32, d: T) {
-        let vi = v as usize;
-        if d < self.dist[vi] {
-            self.dist[vi] = d;
-            if self.conn.pseudo[vi]
-                && d < self.emitted[vi] - self.tol * self.conn.vscale[vi]
-                && d <= self.max_distance
-            {
-                self.heap.push(Entry::new(key_of(d), v, KIND_EMIT));
-            }
         }
     }
 
@@ -170,388 +326,675 @@ impl<'a, T: Real> Run<'a, T> {
         vertex_sources: &[u32],
         point_sources: &[(u32, [T; 3])],
     ) -> Outcome<T> {
-        for &v in vertex_sources {
-            self.dist[v as usize] = T::zero();
-        }
-        for &v in vertex_sources {
-            if self.emitted[v as usize] > T::zero() {
-                self.emit_vertex(v);
+        // The sources: point sources place their windows directly; vertex sources (and
+        // points at a corner) emit in the first round.
+        let mut emit: Vec<u32> = vertex_sources.to_vec();
+        let mut setup = PieceOutput::new();
+        {
+            let ctx = Context {
+                conn: self.conn,
+                tol: self.tol,
+                max_distance: self.max_distance,
+                keep: self.keep,
+                dist: &self.dist,
+            };
+            for &(face, bary) in point_sources {
+                match corner_of(bary, self.tol) {
+                    Some(k) => emit.push(self.conn.faces[face as usize][k]),
+                    None => emit_point(&ctx, face, bary, true, &mut self.points, &mut setup),
+                }
             }
         }
-        for &(face, bary) in point_sources {
-            self.emit_point(face, bary);
+        emit.sort_unstable();
+        emit.dedup();
+        for &v in &emit {
+            self.dist.lower(v, T::zero());
+            self.emitted[v as usize] = T::zero();
         }
-        while let Some(e) = self.heap.pop() {
-            if e.key > key_of(self.max_distance) {
+        self.emits.extend(emit.iter().map(|&v| (v, T::zero())));
+        self.round(Some(setup));
+        let cap = key_of(self.max_distance);
+        while let Some(top) = self.heap.peek() {
+            if top.key > cap {
                 break;
             }
-            let v = e.vertex() as usize;
-            if e.kind() == KIND_EMIT {
-                if key_of(self.dist[v]) != e.key
-                    || self.dist[v] >= self.emitted[v] - self.tol * self.conn.vscale[v]
-                {
-                    continue;
+            let limit = (f64::from_bits(top.key) + self.band).to_bits().min(cap);
+            while let Some(&e) = self.heap.peek() {
+                if e.key > limit {
+                    break;
                 }
-                self.emit_vertex(e.vertex());
-            } else {
-                if self.pkey[v] != e.key {
-                    continue;
+                self.heap.pop();
+                let v = e.vertex() as usize;
+                if e.kind() == KIND_EMIT {
+                    let d = self.dist.get::<T>(e.vertex());
+                    if key_of(d) == e.key && d < self.emitted[v] - self.tol * self.conn.vscale[v] {
+                        self.emitted[v] = d;
+                        self.emits.push((e.vertex(), d));
+                    }
+                } else if self.pkey[v] == e.key {
+                    self.pkey[v] = u64::MAX;
+                    self.batches.push(e.vertex());
                 }
-                self.process_batch(e.vertex());
             }
+            self.round(None);
         }
         let inf = lit::<T>(f64::INFINITY);
-        for d in self.dist.iter_mut() {
+        let mut dist: Vec<T> = self.dist.into_vec();
+        for d in dist.iter_mut() {
             if *d > self.max_distance {
                 *d = inf;
             }
         }
         self.stats.windows_stored = self.kept.len();
         Outcome {
-            dist: self.dist,
+            dist,
             stats: self.stats,
             kept: self.kept,
             points: self.points,
         }
     }
 
-    /// Emits windows from vertex `v` with `σ = d(v)` into the faces beyond its 1-ring.
-    fn emit_vertex(&mut self, v: u32) {
+    /// One round: the crossing phase over the popped vertices (`self.emits`: emit with `σ`;
+    /// `self.batches`: cross the pending windows; `extra`: windows placed before the round),
+    /// then the insertion of the new windows.
+    fn round(&mut self, extra: Option<PieceOutput<T>>) {
         let conn = self.conn;
-        let sigma = self.dist[v as usize];
-        self.emitted[v as usize] = sigma;
-        self.stats.pseudo_sources += 1;
-        for &h_in in conn.out(v as usize) {
-            // h_in: v -> a, h_opp: a -> b, h_back: b -> v.
-            let h_opp = Frames::<T>::next(h_in);
-            let h_back = Frames::<T>::prev(h_in);
-            let e_in = conn.he[h_in as usize];
-            let e_back = conn.he[h_back as usize];
-            self.update_vertex(e_in.end, sigma + e_in.len);
-            self.update_vertex(e_back.start, sigma + e_back.len);
-            let e = conn.he[h_opp as usize];
-            if e.twin == NONE {
-                continue;
-            }
-            let w = Window::new(
-                e.twin,
-                T::zero(),
-                conn.he[e.twin as usize].len,
-                e.len - e.cx,
-                -e.cy,
-                sigma,
-            );
-            self.add_window(w);
+        self.stats.rounds += 1;
+        // Emissions first (in pop order), then the crossings by vertex id, each with its
+        // own slice of the best rays.
+        self.batches.sort_unstable();
+        let mut tasks: Vec<Task<'_, T>> = Vec::with_capacity(self.emits.len() + self.batches.len());
+        for &(v, sigma) in &self.emits {
+            tasks.push(Task {
+                vertex: v,
+                emit: Some(sigma),
+                windows: Vec::new(),
+                barriers: &mut [],
+            });
         }
-    }
-
-    /// Emits windows from a point source with face weights `bary`.
-    fn emit_point(&mut self, face: u32, bary: [T; 3]) {
-        let conn = self.conn;
-        let small = self.tol;
-        let n_small = bary.iter().filter(|b| **b <= small).count();
-        if n_small >= 2 {
-            // At a corner: a vertex source.
-            let mut k = 0;
-            for i in 1..3 {
-                if bary[i] > bary[k] {
-                    k = i;
-                }
-            }
-            let v = conn.faces[face as usize][k];
-            self.dist[v as usize] = T::zero();
-            if self.emitted[v as usize] > T::zero() {
-                self.emit_vertex(v);
-            }
-            return;
+        self.emits.clear();
+        let mut rest: &mut [Barrier<T>] = &mut self.barrier;
+        let mut offset = 0usize;
+        for &c in &self.batches {
+            let r = conn.vstart[c as usize] as usize..conn.vstart[c as usize + 1] as usize;
+            let (_, tail) = std::mem::take(&mut rest).split_at_mut(r.start - offset);
+            let (mine, tail) = tail.split_at_mut(r.len());
+            rest = tail;
+            offset = r.end;
+            let windows = std::mem::take(&mut self.pending[c as usize]);
+            self.alive -= windows.len();
+            tasks.push(Task {
+                vertex: c,
+                emit: None,
+                windows,
+                barriers: mine,
+            });
         }
-        self.emit_point_in_face(face, bary, true);
-    }
-
-    fn emit_point_in_face(&mut self, face: u32, bary: [T; 3], recurse: bool) {
-        let conn = self.conn;
-        let h0 = 3 * face;
-        let corners = conn.face_corners(face as usize);
-        let p = [
-            bary[1] * corners[1][0] + bary[2] * corners[2][0],
-            bary[2] * corners[2][1],
-        ];
-        self.points.push(FacePoint { face, p, bary });
-        for (i, c) in corners.iter().enumerate() {
-            let v = conn.faces[face as usize][i];
-            self.update_vertex(v, dist2(p, *c));
-        }
-        for i in 0..3u32 {
-            let h = h0 + i;
-            let e = conn.he[h as usize];
-            let we = bary[((i + 1) % 3) as usize];
-            let wo = bary[((i + 2) % 3) as usize];
-            let px = we * e.len + wo * e.cx;
-            let py = wo * e.cy;
-            let t = e.twin;
-            if t == NONE {
-                continue;
-            }
-            if py > self.tol * e.len {
-                let w = Window::new(
-                    t,
-                    T::zero(),
-                    conn.he[t as usize].len,
-                    e.len - px,
-                    -py,
-                    T::zero(),
-                );
-                self.add_window(w);
-            } else if recurse {
-                // On the edge: also a source in the neighbouring face.
-                let g = t / 3;
-                let j = t % 3;
-                let lt = conn.he[t as usize].len;
-                let x = (lt - px).max(T::zero()).min(lt);
-                let mut b = [T::zero(); 3];
-                if lt > T::zero() {
-                    b[j as usize] = (lt - x) / lt;
-                    b[((j + 1) % 3) as usize] = x / lt;
-                } else {
-                    b[j as usize] = T::one();
-                }
-                self.emit_point_in_face(g, b, false);
-            }
-        }
-    }
-
-    /// Trims, filters and enqueues a new window.
-    fn add_window(&mut self, mut w: Window<T>) {
-        let conn = self.conn;
-        let h = w.he;
-        let e = conn.he[h as usize];
-        let l = e.len;
-        let tol = self.tol * l;
-        self.stats.windows_created += 1;
-        let reach = w.reach_tol(self.tol, l);
-        if w.b0 <= reach {
-            let d = w.dist_at(T::zero());
-            self.update_vertex(e.start, d);
-        }
-        if w.b1 >= l - reach {
-            let d = w.dist_at(l);
-            self.update_vertex(e.end, d);
-        }
-        if e.tiny {
-            // A degenerate edge: the rays through it (at most `√ε L` wide) are replaced by
-            // the pseudo-sources of its endpoints.
-            self.stats.windows_pruned += 1;
-            return;
-        }
-        if !trim_by_endpoints(
-            &mut w,
-            l,
-            self.dist[e.start as usize],
-            self.dist[e.end as usize],
-            tol,
-        ) {
-            self.stats.windows_pruned += 1;
-            return;
-        }
-        let dmin = w.min_dist();
-        if dmin > self.max_distance {
-            self.stats.windows_pruned += 1;
-            return;
-        }
-        // The pairwise checks against the other windows of this half-edge wait until it is
-        // propagated (`sweep`).
-        let hu = h as usize;
-        w.id = self.next_id;
-        self.next_id = self.next_id.wrapping_add(1);
-        let slot = if let Some(slot) = self.free.pop() {
-            self.arena[slot as usize] = w;
-            slot
-        } else {
-            self.arena.push(w);
-            self.link.push(NONE);
-            (self.arena.len() - 1) as u32
+        let ctx = Context {
+            conn,
+            tol: self.tol,
+            max_distance: self.max_distance,
+            keep: self.keep,
+            dist: &self.dist,
         };
-        self.link[slot as usize] = self.head[hu];
-        self.head[hu] = slot;
-        let c = e.opp;
-        let key = key_of(dmin);
-        self.alive += 1;
-        self.stats.peak_windows = self.stats.peak_windows.max(self.alive);
-        if key < self.pkey[c as usize] {
-            self.pkey[c as usize] = key;
-            self.heap.push(Entry::new(key, c, KIND_BATCH));
-        }
-    }
-
-    /// Pairwise checks of the windows of one half-edge, `ws` (taken from its pending list):
-    /// sorted by start, each is checked against the earlier survivors it overlaps (the same
-    /// pairs as checking every insertion against the whole list, in `O(k log k)` plus the
-    /// overlaps). Beaten windows get `he = NONE`.
-    fn sweep(&mut self, ws: &mut [Window<T>], tol: T, active: &mut Vec<usize>) {
-        if ws.len() < 2 {
-            return;
-        }
-        ws.sort_unstable_by(|a, b| {
-            a.b0.partial_cmp(&b.b0)
-                .unwrap_or(Ordering::Equal)
-                .then(a.id.cmp(&b.id))
-        });
-        let min_w = min_width(tol);
-        active.clear();
-        for i in 0..ws.len() {
-            let (done, rest) = ws.split_at_mut(i);
-            let w = &mut rest[0];
-            active.retain(|&j| done[j].he != NONE && done[j].b1 > w.b0 + tol);
-            for &j in active.iter() {
-                let o = &mut done[j];
-                if o.he == NONE || !(o.b1 > w.b0 + tol && o.b0 < w.b1 - tol) {
-                    continue;
-                }
-                let (new_alive, old_alive) = trim_pair(w, o, true, tol);
-                if !old_alive || o.b1 - o.b0 <= min_w {
-                    o.he = NONE;
-                    self.stats.windows_pruned += 1;
-                }
-                if !new_alive || w.b1 - w.b0 <= min_w {
-                    w.he = NONE;
-                    self.stats.windows_pruned += 1;
-                    break;
-                }
-            }
-            if w.he != NONE {
-                active.push(i);
-            }
-        }
-    }
-
-    fn process_batch(&mut self, c: u32) {
-        let conn = self.conn;
-        self.pkey[c as usize] = u64::MAX;
-        self.stats.vertex_pops += 1;
-        let mut scratch = std::mem::take(&mut self.scratch);
-        let mut batch = std::mem::take(&mut self.batch);
-        let mut active = std::mem::take(&mut self.active);
-        batch.clear();
-        // Pass 1: take the lists, check the pairs, distance to c, best ray per half-edge.
-        for &out in conn.out(c as usize) {
-            let h = Frames::<T>::next(out) as usize;
-            let mut k = self.head[h];
-            if k == NONE {
-                continue;
-            }
-            self.head[h] = NONE;
-            let e = conn.he[h];
-            scratch.clear();
-            while k != NONE {
-                scratch.push(self.arena[k as usize]);
-                self.free.push(k);
-                self.alive -= 1;
-                k = self.link[k as usize];
-            }
-            self.sweep(&mut scratch, self.tol * e.len, &mut active);
-            for w in scratch.iter().filter(|w| w.he != NONE) {
-                let xc = w.crossing(e.cx, e.cy);
-                let dc = w.dist_to(e.cx, e.cy);
-                batch.push((*w, xc, dc));
-                let reach = w.reach_tol(self.tol, e.len);
-                if xc >= w.b0 - reach && xc <= w.b1 + reach {
-                    self.update_vertex(c, dc);
-                    let b = &mut self.barrier[h];
-                    if dc < b.dist {
-                        *b = Barrier {
-                            z: xc.max(w.b0).min(w.b1),
-                            dist: dc,
-                            owner: w.id,
-                        };
+        let group_size = self.group_size;
+        let cross = |(piece, out): (&mut [Task<'_, T>], &mut PieceOutput<T>)| {
+            for task in piece.iter_mut() {
+                match task.emit {
+                    Some(sigma) => emit_vertex(&ctx, task.vertex, sigma, out),
+                    None => {
+                        cross_vertex(&ctx, task, out);
+                        let mut list = std::mem::take(&mut task.windows);
+                        list.clear();
+                        out.emptied.push((task.vertex, list));
                     }
                 }
             }
-        }
-        // Pass 2: propagate.
-        for &(w, xc, dc) in batch.iter() {
-            let b = self.barrier[w.he as usize];
-            let clip = (b.owner != w.id && dc >= b.dist).then_some(b.z);
-            self.propagate(&w, xc, clip);
-            if self.keep {
-                self.kept.push(w);
-            }
-        }
-        self.scratch = scratch;
-        self.batch = batch;
-        self.active = active;
-    }
-
-    /// Crosses the face of `w.he` and creates the children on the two other edges.
-    fn propagate(&mut self, w: &Window<T>, xc: T, clip: Option<T>) {
-        let conn = self.conn;
-        self.stats.windows_propagated += 1;
-        let h = w.he;
-        let e = conn.he[h as usize];
-        let face = Face {
-            l: e.len,
-            cx: e.cx,
-            cy: e.cy,
         };
-        // Rays entering at u <= xc leave through (c, a), the others through (b, c); the
-        // clip (the best ray to c through this edge) bounds both sides.
-        let (mut hi, mut lo) = (w.b1.min(xc), w.b0.max(xc));
-        if let Some(z) = clip {
-            hi = hi.min(z);
-            lo = lo.max(z);
+        // (Where the work runs does not change the result: a round of one piece stays on this
+        // thread.)
+        let parallel = self.parallelism.is_parallel();
+        let n_pieces = tasks.len().div_ceil(TASKS_PER_PIECE);
+        let mut pieces: Vec<PieceOutput<T>> = (0..n_pieces)
+            .map(|_| self.spare.pop().unwrap_or_else(PieceOutput::new))
+            .collect();
+        if parallel && n_pieces > 1 {
+            tasks
+                .par_chunks_mut(TASKS_PER_PIECE)
+                .zip(pieces.par_iter_mut())
+                .for_each(cross);
+        } else {
+            tasks
+                .chunks_mut(TASKS_PER_PIECE)
+                .zip(pieces.iter_mut())
+                .for_each(cross);
         }
-        let sides = [
-            (
-                Side::Start,
-                Frames::<T>::prev(h),
-                e.dir_prev,
-                w.b0,
-                hi,
-                e.start,
-                e.opp,
-            ),
-            (
-                Side::End,
-                Frames::<T>::next(h),
-                e.dir_next,
-                lo,
-                w.b1,
-                e.opp,
-                e.end,
-            ),
-        ];
-        for (side, exit, dir, lo, hi, p, q) in sides {
-            let out = conn.he[exit as usize];
-            if out.tiny {
-                // Through a degenerate edge: its endpoints' pseudo-sources stand in.
-                continue;
+        drop(tasks);
+        self.batches.clear();
+        if let Some(extra) = extra {
+            pieces.push(extra);
+        }
+        // Pseudo-sources whose distance dropped queue a (re-)emission; the emptied lists go
+        // to the pool of their vertex's group (a list's capacity does not change results).
+        for piece in pieces.iter_mut() {
+            for (c, list) in piece.emptied.drain(..) {
+                let pool = &mut self.pools[c as usize / group_size];
+                if pool.len() < POOLED_LISTS && list.capacity() <= 4 * LIST_CAPACITY {
+                    pool.push(list);
+                }
             }
-            if let Some([b0, b1, sx, sy]) = child(w, face, side, out.len, dir, xc, lo, hi) {
-                let c = Window::new(out.twin, b0, b1, sx, sy, w.sigma);
-                self.finish_child(c, p, q, out.len);
+            for &v in &piece.lowered {
+                let vi = v as usize;
+                let d = self.dist.get::<T>(v);
+                let key = key_of(d);
+                if d < self.emitted[vi] - self.tol * conn.vscale[vi]
+                    && d <= self.max_distance
+                    && self.queued[vi] != key
+                {
+                    self.queued[vi] = key;
+                    self.heap.push(Entry::new(key, v, KIND_EMIT));
+                }
             }
+            add_stats(&mut self.stats, &piece.stats);
+        }
+        if self.keep {
+            for piece in pieces.iter_mut() {
+                self.kept.append(&mut piece.kept);
+            }
+        }
+        // Insertion: on this thread for a small round, else one task per range of vertex
+        // ids. Either way each vertex receives its windows in the same order (pieces in
+        // order, each piece's windows in order), so the windows get the same ids.
+        let n_children: usize = pieces.iter().map(|p| p.children.len()).sum();
+        let inserters: Vec<Inserter<'_, T>> = if parallel && n_children > MIN_PARALLEL_INSERTS {
+            pieces
+                .par_iter_mut()
+                .for_each(|p| group_children(p, group_size));
+            let pieces = &pieces;
+            self.pending
+                .par_chunks_mut(group_size)
+                .zip(self.pkey.par_chunks_mut(group_size))
+                .zip(self.next_id.par_chunks_mut(group_size))
+                .zip(self.pools.par_chunks_mut(1))
+                .enumerate()
+                .map(|(g, (((pending, pkey), next_id), pools))| {
+                    let mut inserter =
+                        Inserter::new(pending, pkey, next_id, pools, g * group_size, group_size);
+                    for piece in pieces {
+                        let r = piece.group_start[g] as usize..piece.group_start[g + 1] as usize;
+                        for &k in &piece.order[r] {
+                            let (c, w) = piece.children[k as usize];
+                            inserter.insert(&ctx, c, w);
+                        }
+                    }
+                    inserter
+                })
+                .collect()
+        } else {
+            let mut inserter = Inserter::new(
+                &mut self.pending,
+                &mut self.pkey,
+                &mut self.next_id,
+                &mut self.pools,
+                0,
+                group_size,
+            );
+            inserter.entries = std::mem::take(&mut self.entries);
+            for piece in &pieces {
+                for &(c, w) in &piece.children {
+                    inserter.insert(&ctx, c, w);
+                }
+            }
+            vec![inserter]
+        };
+        for inserter in inserters {
+            self.heap.extend(inserter.entries.iter().copied());
+            self.alive += inserter.inserted;
+            self.stats.windows_pruned += inserter.pruned;
+            let mut entries = inserter.entries;
+            entries.clear();
+            self.entries = entries;
+        }
+        for mut piece in pieces {
+            piece.clear();
+            self.spare.push(piece);
+        }
+        self.stats.peak_windows = self.stats.peak_windows.max(self.alive);
+    }
+}
+
+/// Inserts new windows into the pending lists of a range of vertices (from `base`).
+struct Inserter<'s, T> {
+    pending: &'s mut [Vec<Window<T>>],
+    pkey: &'s mut [u64],
+    next_id: &'s mut [u32],
+    /// The pools of the insertion groups of the range.
+    pools: &'s mut [Vec<Vec<Window<T>>>],
+    base: usize,
+    group_size: usize,
+    /// Queue entries for the vertices whose smallest pending key dropped.
+    entries: Vec<Entry>,
+    inserted: usize,
+    pruned: usize,
+}
+
+impl<'s, T: Real> Inserter<'s, T> {
+    fn new(
+        pending: &'s mut [Vec<Window<T>>],
+        pkey: &'s mut [u64],
+        next_id: &'s mut [u32],
+        pools: &'s mut [Vec<Vec<Window<T>>>],
+        base: usize,
+        group_size: usize,
+    ) -> Self {
+        Self {
+            pending,
+            pkey,
+            next_id,
+            pools,
+            base,
+            group_size,
+            entries: Vec::new(),
+            inserted: 0,
+            pruned: 0,
         }
     }
 
-    /// Finishes a child window whose edge runs from `p` to `q` (in the child's orientation).
+    /// Trims `w` by its edge's endpoints and appends it to the pending windows of `c`.
     #[inline]
-    fn finish_child(&mut self, w: Window<T>, p: u32, q: u32, l: T) {
-        let tol = self.tol * l;
-        if w.he == NONE || w.b1 - w.b0 <= min_width(tol) {
-            // Boundary edge or degenerate width: only the covered endpoints learn a distance.
-            let reach = w.reach_tol(self.tol, l);
-            if w.b0 <= reach {
-                let d = w.dist_at(T::zero());
-                self.update_vertex(p, d);
-            }
-            if w.b1 >= l - reach {
-                let d = w.dist_at(l);
-                self.update_vertex(q, d);
-            }
-            if w.he != NONE {
-                self.stats.windows_pruned += 1;
-            }
+    fn insert(&mut self, ctx: &Context<'_, T>, c: u32, mut w: Window<T>) {
+        if !admit(ctx, &mut w) {
+            self.pruned += 1;
             return;
         }
-        self.add_window(w);
+        let i = c as usize - self.base;
+        w.id = self.next_id[i];
+        self.next_id[i] = self.next_id[i].wrapping_add(1);
+        let key = key_of(w.min_dist());
+        let list = &mut self.pending[i];
+        if list.capacity() == 0 {
+            let pool = &mut self.pools[i / self.group_size];
+            *list = pool
+                .pop()
+                .unwrap_or_else(|| Vec::with_capacity(LIST_CAPACITY));
+        }
+        list.push(w);
+        self.inserted += 1;
+        if key < self.pkey[i] {
+            self.pkey[i] = key;
+            self.entries.push(Entry::new(key, c, KIND_BATCH));
+        }
     }
+}
+
+fn add_stats(total: &mut GeodesicStats, part: &GeodesicStats) {
+    total.windows_created += part.windows_created;
+    total.windows_propagated += part.windows_propagated;
+    total.windows_pruned += part.windows_pruned;
+    total.pseudo_sources += part.pseudo_sources;
+    total.vertex_pops += part.vertex_pops;
+}
+
+/// Lists a piece's new windows by insertion group (a counting sort of their indices; the
+/// order within a group is kept).
+fn group_children<T: Copy>(out: &mut PieceOutput<T>, group_size: usize) {
+    let mut start = [0u32; INSERT_GROUPS + 1];
+    for &(c, _) in &out.children {
+        start[c as usize / group_size + 1] += 1;
+    }
+    for g in 0..INSERT_GROUPS {
+        start[g + 1] += start[g];
+    }
+    out.group_start = start;
+    let mut cursor = start;
+    out.order.clear();
+    out.order.resize(out.children.len(), 0);
+    for (k, &(c, _)) in out.children.iter().enumerate() {
+        let g = c as usize / group_size;
+        out.order[cursor[g] as usize] = k as u32;
+        cursor[g] += 1;
+    }
+}
+
+/// Which corner a point with weights `bary` sits at (two weights at most `small`), if any.
+fn corner_of<T: Real>(bary: [T; 3], small: T) -> Option<usize> {
+    if bary.iter().filter(|b| **b <= small).count() < 2 {
+        return None;
+    }
+    let mut k = 0;
+    for i in 1..3 {
+        if bary[i] > bary[k] {
+            k = i;
+        }
+    }
+    Some(k)
+}
+
+/// Lowers `d(v)`, noting pseudo-sources whose distance dropped.
+#[inline(always)]
+fn lower<T: Real>(ctx: &Context<'_, T>, v: u32, d: T, out: &mut PieceOutput<T>) {
+    if ctx.dist.lower(v, d) && ctx.conn.pseudo[v as usize] {
+        out.lowered.push(v);
+    }
+}
+
+/// Emits windows from vertex `v` with `σ` into the faces beyond its 1-ring.
+fn emit_vertex<T: Real>(ctx: &Context<'_, T>, v: u32, sigma: T, out: &mut PieceOutput<T>) {
+    let conn = ctx.conn;
+    out.stats.pseudo_sources += 1;
+    for &h_in in conn.out(v as usize) {
+        // h_in: v -> a, h_opp: a -> b, h_back: b -> v.
+        let h_opp = Frames::<T>::next(h_in);
+        let h_back = Frames::<T>::prev(h_in);
+        let e_in = conn.he[h_in as usize];
+        let e_back = conn.he[h_back as usize];
+        lower(ctx, e_in.end, sigma + e_in.len, out);
+        lower(ctx, e_back.start, sigma + e_back.len, out);
+        let e = conn.he[h_opp as usize];
+        if e.twin == NONE {
+            continue;
+        }
+        let w = Window::new(
+            e.twin,
+            T::zero(),
+            conn.he[e.twin as usize].len,
+            e.len - e.cx,
+            -e.cy,
+            sigma,
+        );
+        offer(ctx, w, out);
+    }
+}
+
+/// Emits windows from a point source with face weights `bary` (not at a corner).
+fn emit_point<T: Real>(
+    ctx: &Context<'_, T>,
+    face: u32,
+    bary: [T; 3],
+    recurse: bool,
+    points: &mut Vec<FacePoint<T>>,
+    out: &mut PieceOutput<T>,
+) {
+    let conn = ctx.conn;
+    let h0 = 3 * face;
+    let corners = conn.face_corners(face as usize);
+    let p = [
+        bary[1] * corners[1][0] + bary[2] * corners[2][0],
+        bary[2] * corners[2][1],
+    ];
+    points.push(FacePoint { face, p, bary });
+    for (i, c) in corners.iter().enumerate() {
+        let v = conn.faces[face as usize][i];
+        lower(ctx, v, dist2(p, *c), out);
+    }
+    for i in 0..3u32 {
+        let h = h0 + i;
+        let e = conn.he[h as usize];
+        let we = bary[((i + 1) % 3) as usize];
+        let wo = bary[((i + 2) % 3) as usize];
+        let px = we * e.len + wo * e.cx;
+        let py = wo * e.cy;
+        let t = e.twin;
+        if t == NONE {
+            continue;
+        }
+        if py > ctx.tol * e.len {
+            let w = Window::new(
+                t,
+                T::zero(),
+                conn.he[t as usize].len,
+                e.len - px,
+                -py,
+                T::zero(),
+            );
+            offer(ctx, w, out);
+        } else if recurse {
+            // On the edge: also a source in the neighbouring face.
+            let g = t / 3;
+            let j = t % 3;
+            let lt = conn.he[t as usize].len;
+            let x = (lt - px).max(T::zero()).min(lt);
+            let mut b = [T::zero(); 3];
+            if lt > T::zero() {
+                b[j as usize] = (lt - x) / lt;
+                b[((j + 1) % 3) as usize] = x / lt;
+            } else {
+                b[j as usize] = T::one();
+            }
+            emit_point(ctx, g, b, false, points, out);
+        }
+    }
+}
+
+/// A new window: its rays that reach an end of its edge lower that end's distance; then it
+/// waits for the insertion phase (unless its edge is degenerate).
+fn offer<T: Real>(ctx: &Context<'_, T>, w: Window<T>, out: &mut PieceOutput<T>) {
+    let e = ctx.conn.he[w.he as usize];
+    let l = e.len;
+    out.stats.windows_created += 1;
+    let reach = w.reach_tol(ctx.tol, l);
+    if w.b0 <= reach {
+        lower(ctx, e.start, w.dist_at(T::zero()), out);
+    }
+    if w.b1 >= l - reach {
+        lower(ctx, e.end, w.dist_at(l), out);
+    }
+    if e.tiny {
+        // A degenerate edge: the rays through it (at most `√ε L` wide) are replaced by the
+        // pseudo-sources of its endpoints.
+        out.stats.windows_pruned += 1;
+        return;
+    }
+    out.children.push((e.opp, w));
+}
+
+/// The insertion-phase filters of a new window: trimmed by the walks from its edge's
+/// endpoints (whose distances are fixed during the phase) and dropped beyond the cap.
+#[inline]
+fn admit<T: Real>(ctx: &Context<'_, T>, w: &mut Window<T>) -> bool {
+    let e = ctx.conn.he[w.he as usize];
+    let tol = ctx.tol * e.len;
+    trim_by_endpoints(w, e.len, ctx.dist.get(e.start), ctx.dist.get(e.end), tol)
+        && w.min_dist() <= ctx.max_distance
+}
+
+/// Working memory of the crossings of one piece.
+struct Scratch<T> {
+    /// Indices of the sweep's open windows.
+    active: Vec<usize>,
+    /// Where each window's ray to the opposite corner crosses its edge, and the distance it
+    /// carries there.
+    crossings: Vec<(T, T)>,
+}
+
+impl<T> Default for Scratch<T> {
+    fn default() -> Self {
+        Self {
+            active: Vec::new(),
+            crossings: Vec::new(),
+        }
+    }
+}
+
+/// Pairwise checks of the windows of one half-edge, sorted by start: each is checked
+/// against the earlier survivors it overlaps (`O(k log k)` plus the overlaps). Beaten
+/// windows get `he = NONE`; returns how many.
+fn sweep<T: Real>(ws: &mut [Window<T>], tol: T, active: &mut Vec<usize>) -> usize {
+    let mut pruned = 0;
+    let min_w = min_width(tol);
+    active.clear();
+    for i in 0..ws.len() {
+        let (done, rest) = ws.split_at_mut(i);
+        let w = &mut rest[0];
+        active.retain(|&j| done[j].he != NONE && done[j].b1 > w.b0 + tol);
+        for &j in active.iter() {
+            let o = &mut done[j];
+            if o.he == NONE || !(o.b1 > w.b0 + tol && o.b0 < w.b1 - tol) {
+                continue;
+            }
+            let (new_alive, old_alive) = trim_pair(w, o, true, tol);
+            if !old_alive || o.b1 - o.b0 <= min_w {
+                o.he = NONE;
+                pruned += 1;
+            }
+            if !new_alive || w.b1 - w.b0 <= min_w {
+                w.he = NONE;
+                pruned += 1;
+                break;
+            }
+        }
+        if w.he != NONE {
+            active.push(i);
+        }
+    }
+    pruned
+}
+
+/// Crosses the pending windows of a popped vertex `c`: per edge opposite `c`, the pairwise
+/// sweep, then `d(c)` and the best ray to `c`; then every survivor crosses its face.
+fn cross_vertex<T: Real>(ctx: &Context<'_, T>, task: &mut Task<'_, T>, out: &mut PieceOutput<T>) {
+    let conn = ctx.conn;
+    let c = task.vertex;
+    let slot0 = conn.vstart[c as usize];
+    out.stats.vertex_pops += 1;
+    let ws = &mut task.windows;
+    ws.sort_unstable_by(|a, b| {
+        a.he.cmp(&b.he).then(
+            a.b0.partial_cmp(&b.b0)
+                .unwrap_or(Ordering::Equal)
+                .then(a.id.cmp(&b.id)),
+        )
+    });
+    let mut scratch = std::mem::take(&mut out.scratch);
+    let crossings = &mut scratch.crossings;
+    crossings.clear();
+    let mut i = 0;
+    while i < ws.len() {
+        let h = ws[i].he;
+        let mut j = i + 1;
+        while j < ws.len() && ws[j].he == h {
+            j += 1;
+        }
+        let e = conn.he[h as usize];
+        out.stats.windows_pruned += sweep(&mut ws[i..j], ctx.tol * e.len, &mut scratch.active);
+        let b = &mut task.barriers[(e.slot - slot0) as usize];
+        for w in ws[i..j].iter() {
+            if w.he == NONE {
+                crossings.push((T::zero(), T::zero()));
+                continue;
+            }
+            let xc = w.crossing(e.cx, e.cy);
+            let dc = w.dist_to(e.cx, e.cy);
+            crossings.push((xc, dc));
+            let reach = w.reach_tol(ctx.tol, e.len);
+            if xc >= w.b0 - reach && xc <= w.b1 + reach {
+                lower(ctx, c, dc, out);
+                if dc < b.dist {
+                    *b = Barrier {
+                        z: xc.max(w.b0).min(w.b1),
+                        dist: dc,
+                        owner: w.id,
+                    };
+                }
+            }
+        }
+        i = j;
+    }
+    for (w, &(xc, dc)) in ws.iter().zip(crossings.iter()) {
+        if w.he == NONE {
+            continue;
+        }
+        let b = task.barriers[(conn.he[w.he as usize].slot - slot0) as usize];
+        let clip = (b.owner != w.id && dc >= b.dist).then_some(b.z);
+        propagate(ctx, w, xc, clip, out);
+        if ctx.keep {
+            out.kept.push(*w);
+        }
+    }
+    out.scratch = scratch;
+}
+
+/// Crosses the face of `w.he` and creates the children on the two other edges.
+fn propagate<T: Real>(
+    ctx: &Context<'_, T>,
+    w: &Window<T>,
+    xc: T,
+    clip: Option<T>,
+    out: &mut PieceOutput<T>,
+) {
+    let conn = ctx.conn;
+    out.stats.windows_propagated += 1;
+    let h = w.he;
+    let e = conn.he[h as usize];
+    let face = Face {
+        l: e.len,
+        cx: e.cx,
+        cy: e.cy,
+    };
+    // Rays entering at u <= xc leave through (c, a), the others through (b, c); the
+    // clip (the best ray to c through this edge) bounds both sides.
+    let (mut hi, mut lo) = (w.b1.min(xc), w.b0.max(xc));
+    if let Some(z) = clip {
+        hi = hi.min(z);
+        lo = lo.max(z);
+    }
+    let sides = [
+        (
+            Side::Start,
+            Frames::<T>::prev(h),
+            e.dir_prev,
+            w.b0,
+            hi,
+            e.start,
+            e.opp,
+        ),
+        (
+            Side::End,
+            Frames::<T>::next(h),
+            e.dir_next,
+            lo,
+            w.b1,
+            e.opp,
+            e.end,
+        ),
+    ];
+    for (side, exit, dir, lo, hi, p, q) in sides {
+        let exit_edge = conn.he[exit as usize];
+        if exit_edge.tiny {
+            // Through a degenerate edge: its endpoints' pseudo-sources stand in.
+            continue;
+        }
+        if let Some([b0, b1, sx, sy]) = child(w, face, side, exit_edge.len, dir, xc, lo, hi) {
+            let c = Window::new(exit_edge.twin, b0, b1, sx, sy, w.sigma);
+            finish_child(ctx, c, p, q, exit_edge.len, out);
+        }
+    }
+}
+
+/// Finishes a child window whose edge runs from `p` to `q` (in the child's orientation).
+#[inline]
+fn finish_child<T: Real>(
+    ctx: &Context<'_, T>,
+    w: Window<T>,
+    p: u32,
+    q: u32,
+    l: T,
+    out: &mut PieceOutput<T>,
+) {
+    let tol = ctx.tol * l;
+    if w.he == NONE || w.b1 - w.b0 <= min_width(tol) {
+        // Boundary edge or degenerate width: only the covered endpoints learn a distance.
+        let reach = w.reach_tol(ctx.tol, l);
+        if w.b0 <= reach {
+            lower(ctx, p, w.dist_at(T::zero()), out);
+        }
+        if w.b1 >= l - reach {
+            lower(ctx, q, w.dist_at(l), out);
+        }
+        if w.he != NONE {
+            out.stats.windows_pruned += 1;
+        }
+        return;
+    }
+    offer(ctx, w, out);
 }

@@ -42,6 +42,9 @@ pub(crate) struct HalfEdge<T> {
     pub end: u32,
     /// Opposite vertex.
     pub opp: u32,
+    /// Position in [`Frames::vout`] of the opposite vertex's outgoing half-edge in this face
+    /// (`prev` of this one): the slot of this edge among those opposite that vertex.
+    pub slot: u32,
 }
 
 /// Packed frames, vertex stars and pseudo-source flags of a mesh.
@@ -62,6 +65,8 @@ pub(crate) struct Frames<T> {
     /// Smallest positive incident edge length of every vertex (scale of its tolerances; 1
     /// if it has none).
     pub vscale: Vec<T>,
+    /// Mean edge length (over the half-edges; 1 for a mesh without faces).
+    pub mean_length: T,
 }
 
 /// Relative tolerance used everywhere: `0.01 √ε` (≈1.5e-10 for f64, ≈3.5e-6 for f32).
@@ -93,7 +98,7 @@ impl<T: Real> Frames<T> {
     pub fn new(faces: &[[u32; 3]], topology: &Topology, geometry: &IntrinsicGeometry<T>) -> Self {
         let n_vertices = topology.n_vertices();
         let nh = topology.n_half_edges();
-        let he = (0..nh)
+        let mut he = (0..nh)
             .map(|h| {
                 let id = HalfEdgeId(h as u32);
                 let f = faces[h / 3];
@@ -123,6 +128,7 @@ impl<T: Real> Frames<T> {
                     start: f[k],
                     end: f[(k + 1) % 3],
                     opp: f[(k + 2) % 3],
+                    slot: NONE,
                 }
             })
             .collect::<Vec<_>>();
@@ -134,7 +140,10 @@ impl<T: Real> Frames<T> {
         for v in 0..n_vertices {
             let vid = VertexId(v as u32);
             let out = topology.vertex_half_edges(vid);
-            vout.extend(out.iter().map(|h| h.0));
+            for h in out {
+                he[h.next().index()].slot = vout.len() as u32;
+                vout.push(h.0);
+            }
             vstart.push(vout.len() as u32);
             // A vertex at the end of a degenerate edge emits too: its corner angles (and so
             // its angle sum) are unreliable, and a saddle split into coincident vertices has
@@ -161,7 +170,14 @@ impl<T: Real> Frames<T> {
                 s
             });
         }
+        let total = he.iter().fold(T::zero(), |s, e| s + e.len);
+        let mean_length = if nh > 0 && total > T::zero() {
+            total / lit::<T>(nh as f64)
+        } else {
+            T::one()
+        };
         Self {
+            mean_length,
             n_vertices,
             faces: faces.to_vec(),
             he,

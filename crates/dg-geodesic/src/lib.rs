@@ -58,6 +58,18 @@
 //! shortest path bends, so they emit nothing. The working memory is the pending windows only
 //! ([`GeodesicStats::peak_windows`], ~48 bytes each for `f64`) plus `O(V + F)`.
 //!
+//! # Parallel rounds
+//! One propagation runs in *rounds* ([`GeodesicStats::rounds`]): every queue entry within half
+//! a mean edge length of the smallest key is taken at once; the popped vertices cross their
+//! windows in parallel (each task owns its vertex's pending windows and best rays), then the
+//! new windows are trimmed by their edges' endpoint distances and inserted, in parallel over
+//! ranges of vertex ids. Vertex distances only decrease (an atomic minimum), every decision
+//! reads values fixed for its phase, and results are merged in task order, so the distances,
+//! windows and statistics are the same bit for bit on any number of threads and with
+//! [`dg_core::Parallelism::Sequential`] ([`GeodesicOptions::with_parallelism`]). The label-
+//! correcting queue keeps the result exact whatever the order of work; taking half an edge
+//! length at a time changes the windows propagated by about 0.1% on the benchmark bunny.
+//!
 //! # Shortest paths
 //! With [`GeodesicOptions::with_keep_windows`] the propagated windows are kept (the interval,
 //! source image and distance of each, 48 bytes for `f64`; nothing else of the propagation).
@@ -71,7 +83,7 @@
 //! # Layout
 //! `geometry` packs the frames of the half-edges from dg-mesh's intrinsic layer; `window`
 //! holds the window algebra (pure functions: distances, ties of two windows, trimming,
-//! the child windows of a face crossing); `engine` the propagation; `api` the public types;
+//! the child windows of a face crossing); `engine` the propagation in rounds; `api` the public types;
 //! `path` the tracing of shortest paths.
 //!
 //! # References

@@ -3,6 +3,7 @@
 mod common;
 mod degenerate;
 mod errors;
+mod parallel;
 mod paths;
 mod properties;
 mod reference;
