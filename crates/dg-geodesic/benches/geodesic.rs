@@ -8,6 +8,8 @@
 //! - with `DG_BENCH_LARGE=1`, `geodesic/bunny_1m/1130880` (Loop-subdivided twice) and the
 //!   icosphere of level 7 (327,680 faces): seconds per solve.
 //!
+//! `geodesic/...` spreads each propagation over the rayon pool (the default),
+//! `geodesic_one_thread/...` runs it on the calling thread (the same result bit for bit).
 //! Solver construction (`geodesic_build/...`) and solves keeping the windows for paths
 //! (`geodesic_keep/...`, bunny_70k only) are timed separately. For windows per face and
 //! ns per window, and the side-by-side comparison with pygeodesic, see
@@ -17,6 +19,7 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use dg_core::Parallelism;
 use dg_geodesic::{GeodesicOptions, GeodesicSolver, GeodesicSource};
 use dg_mesh::{TriMesh, VertexId};
 
@@ -30,14 +33,26 @@ fn bench_mesh(c: &mut Criterion, name: &str, mesh: &TriMesh<f64>, source: u32, k
     build.finish();
     let solver = GeodesicSolver::new(mesh);
     let sources = [GeodesicSource::Vertex(VertexId(source))];
-    let mut group = c.benchmark_group("geodesic");
-    group.sample_size(10);
-    group.warm_up_time(Duration::from_millis(100));
-    group.measurement_time(Duration::from_secs(1));
-    group.bench_function(&id, |b| {
-        b.iter(|| black_box(solver.distances(black_box(&sources)).expect("solve")))
-    });
-    group.finish();
+    for (group_name, parallelism) in [
+        ("geodesic", Parallelism::Rayon),
+        ("geodesic_one_thread", Parallelism::Sequential),
+    ] {
+        let options = GeodesicOptions::default().with_parallelism(parallelism);
+        let mut group = c.benchmark_group(group_name);
+        group.sample_size(10);
+        group.warm_up_time(Duration::from_millis(100));
+        group.measurement_time(Duration::from_secs(1));
+        group.bench_function(&id, |b| {
+            b.iter(|| {
+                black_box(
+                    solver
+                        .distances_with(black_box(&sources), &options)
+                        .expect("solve"),
+                )
+            })
+        });
+        group.finish();
+    }
     if keep {
         let options = GeodesicOptions::default().with_keep_windows(true);
         let mut group = c.benchmark_group("geodesic_keep");
