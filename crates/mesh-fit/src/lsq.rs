@@ -19,6 +19,10 @@ use crate::PseudoInverseMethod;
 
 type Square<T> = [[T; MAX_MONOMIALS]; MAX_MONOMIALS];
 
+/// The padded row width of the design copy in [`Lsq::normal_matrix`] (a multiple of its block
+/// size, at least [`MAX_MONOMIALS`]).
+const NORMAL_WIDTH: usize = 16;
+
 /// Diagnostics of one pseudo-inverse.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct LsqInfo {
@@ -36,57 +40,103 @@ pub(crate) struct Lsq<T> {
     pub weights: Vec<T>,
     /// Output: `k` pseudo-inverse values per row.
     pub pinv: Vec<T>,
+    /// Scratch of the normal matrix (the weighted design values).
+    scratch: Vec<T>,
 }
 
-/// `N⁻¹` of a symmetric positive definite `k × k` matrix by Cholesky; `None` when a pivot is not
-/// positive (or NaN).
-fn cholesky_inverse<T: Real>(n: &Square<T>, k: usize) -> Option<Square<T>> {
-    let mut l = [[T::zero(); MAX_MONOMIALS]; MAX_MONOMIALS];
-    for j in 0..k {
-        let mut d = n[j][j];
-        for q in 0..j {
-            d -= l[j][q] * l[j][q];
+/// `N⁻¹` of a symmetric positive definite `k × k` matrix by Cholesky, into `out`; `false` when
+/// a pivot is not positive (or NaN) or the inverse is not finite.
+///
+/// The work is done at a fixed size `K ≥ k` (the basis lengths 2, 5, 9, 14; other `k` are
+/// padded with the identity, which leaves the `k × k` block alone), so that the loops have
+/// known bounds.
+fn cholesky_inverse<T: Real>(n: &Square<T>, k: usize, out: &mut Square<T>) -> bool {
+    match k {
+        0..=2 => cholesky_inverse_fixed::<T, 2>(n, k, out),
+        3..=5 => cholesky_inverse_fixed::<T, 5>(n, k, out),
+        6..=9 => cholesky_inverse_fixed::<T, 9>(n, k, out),
+        _ => cholesky_inverse_fixed::<T, MAX_MONOMIALS>(n, k.min(MAX_MONOMIALS), out),
+    }
+}
+
+/// [`cholesky_inverse`] at size `K`.
+///
+/// `N = L Lᵀ`, `N⁻¹ = L⁻ᵀ L⁻¹`. Every sum runs over its index in increasing order, one term at
+/// a time; the loops are arranged so that the sums in flight are independent of each other
+/// (column-oriented updates), which keeps them from waiting on one another's additions.
+fn cholesky_inverse_fixed<T: Real, const K: usize>(
+    n: &Square<T>,
+    k: usize,
+    out: &mut Square<T>,
+) -> bool {
+    // Pending sums `n[i][j] − Σ_{q<j} L_iq L_jq` of the not yet computed column `j`, updated
+    // column by column: `acc[j][i]` for `i ≥ j` (`n` is symmetric: its row j is its column j).
+    let mut acc = [[T::zero(); K]; K];
+    for (j, row) in acc.iter_mut().enumerate() {
+        if j < k {
+            row[..k].copy_from_slice(&n[j][..k]);
+        } else {
+            row[j] = T::one();
         }
+    }
+    // `l[q][i]`: L column-major (column q holds rows i ≥ q).
+    let mut l = [[T::zero(); K]; K];
+    for j in 0..K {
+        let d = acc[j][j];
         if d.partial_cmp(&T::zero()) != Some(core::cmp::Ordering::Greater) {
-            return None;
+            return false;
         }
         let ljj = d.sqrt();
-        l[j][j] = ljj;
         let inv = T::one() / ljj;
-        for i in j + 1..k {
-            let mut x = n[i][j];
-            for q in 0..j {
-                x -= l[i][q] * l[j][q];
+        let mut col = [T::zero(); K];
+        col[j] = ljj;
+        for (c, x) in col.iter_mut().zip(&acc[j]).skip(j + 1) {
+            *c = *x * inv;
+        }
+        l[j] = col;
+        // Subtract the new column's products from every later column's pending sums.
+        for c in j + 1..K {
+            let lc = col[c];
+            for (t, x) in acc[c][c..].iter_mut().zip(&col[c..]) {
+                *t -= *x * lc;
             }
-            l[i][j] = x * inv;
         }
     }
-    let mut li = [[T::zero(); MAX_MONOMIALS]; MAX_MONOMIALS];
-    for j in 0..k {
-        li[j][j] = T::one() / l[j][j];
-        for i in j + 1..k {
-            let mut x = T::zero();
-            for q in j..i {
-                x += l[i][q] * li[q][j];
+    // `li[i][j]` = (L⁻¹)_ij for i ≥ j (row-major), by forward substitution,
+    // `(L⁻¹)_ij = −(Σ_{q=j}^{i−1} L_iq (L⁻¹)_qj) / L_ii`, all columns `j` together so that
+    // their divisions do not wait on each other: `x[j][i]` holds the pending sums.
+    let mut li = [[T::zero(); K]; K];
+    let mut x = [[T::zero(); K]; K];
+    for q in 0..K {
+        let lq = &l[q];
+        let d = lq[q];
+        for j in 0..q + 1 {
+            let y = if j == q { T::one() / d } else { -x[j][q] / d };
+            li[q][j] = y;
+            for (p, a) in x[j][q + 1..].iter_mut().zip(&lq[q + 1..]) {
+                *p += *a * y;
             }
-            li[i][j] = -x / l[i][i];
         }
     }
-    let mut out = [[T::zero(); MAX_MONOMIALS]; MAX_MONOMIALS];
-    for r in 0..k {
-        for c in r..k {
-            let mut x = T::zero();
-            for q in c..k {
-                x += li[q][r] * li[q][c];
+    // `N⁻¹_rc = Σ_{q=c}^{K−1} (L⁻¹)_qr (L⁻¹)_qc` for r ≤ c, q outermost.
+    let mut inv = [[T::zero(); K]; K];
+    for (q, v) in li.iter().enumerate() {
+        for c in 0..q + 1 {
+            let y = v[c];
+            for (o, a) in inv[c][..c + 1].iter_mut().zip(&v[..c + 1]) {
+                *o += *a * y;
             }
-            out[r][c] = x;
-            out[c][r] = x;
         }
+    }
+    for c in 0..k {
+        for r in 0..c {
+            out[r][c] = inv[c][r];
+        }
+        out[c][..c + 1].copy_from_slice(&inv[c][..c + 1]);
     }
     out[..k]
         .iter()
         .all(|row| row[..k].iter().all(|x| x.is_finite()))
-        .then_some(out)
 }
 
 fn frobenius<T: Real>(a: &Square<T>, k: usize) -> T {
@@ -105,6 +155,7 @@ impl<T: Real> Lsq<T> {
             rows: Vec::new(),
             weights: Vec::new(),
             pinv: Vec::new(),
+            scratch: Vec::new(),
         }
     }
 
@@ -118,21 +169,58 @@ impl<T: Real> Lsq<T> {
 
     /// Whether every design value and weight is finite.
     pub(crate) fn is_finite(&self) -> bool {
-        self.rows.iter().chain(&self.weights).all(|x| x.is_finite())
+        self.rows.iter().all(|x| x.is_finite()) && self.weights.iter().all(|x| x.is_finite())
     }
 
-    fn normal_matrix(&self, k: usize) -> Square<T> {
-        let mut n = [[T::zero(); MAX_MONOMIALS]; MAX_MONOMIALS];
-        for (j, a) in self.rows.chunks_exact(k).enumerate() {
+    /// `N = AᵀW²A`: `N_rc = Σ_j (a_jr w_j²) a_jc`, summed over the rows `j` in order, one
+    /// term at a time. The upper triangle is computed in 4 × 4 blocks whose sixteen sums stay
+    /// in registers over all the rows (the design is copied once, padded to 16 columns).
+    fn normal_matrix(&mut self, k: usize) -> Square<T> {
+        const B: usize = 4;
+        const W: usize = NORMAL_WIDTH;
+        let m = self.rows.len() / k;
+        // Per row: 16 design values, then 16 values `a_jr w_j²`, as the sums use them.
+        let mut padded = std::mem::take(&mut self.scratch);
+        padded.clear();
+        padded.resize(2 * W * m, T::zero());
+        for (j, (a, out)) in self
+            .rows
+            .chunks_exact(k)
+            .zip(padded.chunks_exact_mut(2 * W))
+            .enumerate()
+        {
             let w = self.weight(j);
             let w2 = w * w;
-            for r in 0..k {
-                let ar = a[r] * w2;
-                for c in r..k {
-                    n[r][c] += ar * a[c];
+            let (plain, weighted) = out.split_at_mut(W);
+            plain[..k].copy_from_slice(a);
+            for (x, &y) in weighted.iter_mut().zip(a) {
+                *x = y * w2;
+            }
+        }
+        let mut n = [[T::zero(); MAX_MONOMIALS]; MAX_MONOMIALS];
+        let blocks = k.div_ceil(B);
+        let zero = [T::zero(); B];
+        for rb in 0..blocks {
+            for cb in rb..blocks {
+                let (r0, c0) = (rb * B, cb * B);
+                let mut acc = [[T::zero(); B]; B];
+                for row in padded.chunks_exact(2 * W) {
+                    let a: &[T; B] = row[c0..c0 + B].try_into().unwrap_or(&zero);
+                    let ar: &[T; B] = row[W + r0..W + r0 + B].try_into().unwrap_or(&zero);
+                    for u in 0..B {
+                        for t in 0..B {
+                            acc[u][t] += ar[u] * a[t];
+                        }
+                    }
+                }
+                for u in 0..B.min(k - r0) {
+                    for t in 0..B.min(k - c0) {
+                        n[r0 + u][c0 + t] = acc[u][t];
+                    }
                 }
             }
         }
+        self.scratch = padded;
         for r in 0..k {
             for c in 0..r {
                 n[r][c] = n[c][r];
@@ -143,24 +231,28 @@ impl<T: Real> Lsq<T> {
 
     /// The condition estimate of the weighted design matrix alone (`∞` when singular or with
     /// fewer rows than unknowns).
-    pub(crate) fn condition(&self, k: usize) -> f64 {
+    pub(crate) fn condition(&mut self, k: usize) -> f64 {
         if self.rows.len() < k * k {
             return f64::INFINITY;
         }
         let n = self.normal_matrix(k);
-        match cholesky_inverse(&n, k) {
-            Some(ni) => to_f64((frobenius(&n, k) * frobenius(&ni, k)).sqrt()),
-            None => f64::INFINITY,
+        let mut ni = [[T::zero(); MAX_MONOMIALS]; MAX_MONOMIALS];
+        if cholesky_inverse(&n, k, &mut ni) {
+            to_f64((frobenius(&n, k) * frobenius(&ni, k)).sqrt())
+        } else {
+            f64::INFINITY
         }
     }
 
-    /// `N⁻¹` and the condition estimate when the normal equations are positive definite and
-    /// `κ ≤ ε^(−1/3)` (module docs), `None` otherwise.
-    fn well_conditioned_inverse(&self, k: usize) -> Option<(Square<T>, f64)> {
+    /// `N⁻¹` (into `ni`) and the condition estimate when the normal equations are positive
+    /// definite and `κ ≤ ε^(−1/3)` (module docs), `None` otherwise.
+    fn well_conditioned_inverse(&mut self, k: usize, ni: &mut Square<T>) -> Option<f64> {
         let n = self.normal_matrix(k);
-        let ni = cholesky_inverse(&n, k)?;
-        let condition = to_f64((frobenius(&n, k) * frobenius(&ni, k)).sqrt());
-        (condition <= to_f64(epsilon::<T>()).powf(-1.0 / 3.0)).then_some((ni, condition))
+        if !cholesky_inverse(&n, k, ni) {
+            return None;
+        }
+        let condition = to_f64((frobenius(&n, k) * frobenius(ni, k)).sqrt());
+        (condition <= to_f64(epsilon::<T>()).powf(-1.0 / 3.0)).then_some(condition)
     }
 
     /// Computes the pseudo-inverse of the `k`-column design in `rows` (with `weights`) into
@@ -168,8 +260,9 @@ impl<T: Real> Lsq<T> {
     pub(crate) fn solve(&mut self, k: usize, rank_tolerance: f64) -> LsqInfo {
         let m = self.rows.len() / k;
         self.pinv.clear();
+        let mut ni = [[T::zero(); MAX_MONOMIALS]; MAX_MONOMIALS];
         if m >= k
-            && let Some((ni, condition)) = self.well_conditioned_inverse(k)
+            && let Some(condition) = self.well_conditioned_inverse(k, &mut ni)
         {
             self.pinv.reserve(m * k);
             for j in 0..m {
@@ -207,28 +300,33 @@ impl<T: Real> Lsq<T> {
     ) -> LsqInfo {
         let m = self.rows.len() / k;
         out[..k * r].iter_mut().for_each(|x| *x = T::zero());
+        let mut ni = [[T::zero(); MAX_MONOMIALS]; MAX_MONOMIALS];
         if m >= k
-            && let Some((ni, condition)) = self.well_conditioned_inverse(k)
+            && let Some(condition) = self.well_conditioned_inverse(k, &mut ni)
         {
-            let mut b = [[T::zero(); 3]; MAX_MONOMIALS];
-            for j in 0..m {
-                let a = &self.rows[j * k..(j + 1) * k];
-                let w = self.weight(j);
-                let w2 = w * w;
-                for (q, bq) in b.iter_mut().enumerate().take(k) {
-                    let aq = a[q] * w2;
-                    for c in 0..r {
-                        bq[c] += aq * y[j * r + c];
+            // `b = Σ_j (a_j w_j²) y_jᵀ` (the weighted design values of `normal_matrix`,
+            // left in the scratch), then `c = N⁻¹ b` with the rows of the symmetric `N⁻¹`:
+            // both sums in order, the sums of different entries side by side.
+            let mut b = [[T::zero(); MAX_MONOMIALS]; 3];
+            for (j, row) in self.scratch.chunks_exact(2 * NORMAL_WIDTH).enumerate() {
+                let wa = &row[NORMAL_WIDTH..NORMAL_WIDTH + k];
+                for (c, bc) in b.iter_mut().enumerate().take(r) {
+                    let yc = y[j * r + c];
+                    for (x, &a) in bc.iter_mut().zip(wa) {
+                        *x += a * yc;
                     }
                 }
             }
-            for (q, row) in ni.iter().enumerate().take(k) {
-                for c in 0..r {
-                    let mut x = T::zero();
-                    for p in 0..k {
-                        x += row[p] * b[p][c];
+            for (c, bc) in b.iter().enumerate().take(r) {
+                let mut x = [T::zero(); MAX_MONOMIALS];
+                for (p, row) in ni.iter().enumerate().take(k) {
+                    let bp = bc[p];
+                    for (xq, &n) in x.iter_mut().zip(&row[..k]) {
+                        *xq += n * bp;
                     }
-                    out[q * r + c] = x;
+                }
+                for q in 0..k {
+                    out[q * r + c] = x[q];
                 }
             }
             return LsqInfo {

@@ -37,6 +37,8 @@ pub(crate) struct Context<'a, T: Real> {
 #[derive(Debug, Clone)]
 pub(crate) struct Workspace<T: Real> {
     pub lsq: Lsq<T>,
+    /// The degree-2 system on the 2-ring of a jet fit with fallbacks (a part of `lsq`).
+    pub low: Lsq<T>,
     /// Stencil vertices of the system in `lsq`.
     pub ids: Vec<VertexId>,
     /// Their domain points.
@@ -49,6 +51,7 @@ impl<T: Real> Workspace<T> {
     pub(crate) fn new() -> Self {
         Self {
             lsq: Lsq::new(),
+            low: Lsq::new(),
             ids: Vec::new(),
             points: Vec::new(),
             heights: Vec::new(),
@@ -130,10 +133,9 @@ impl<T: Real> Context<'_, T> {
         let inv = T::one() / scale;
         ws.lsq.rows.clear();
         ws.lsq.weights.clear();
-        let mut m = [T::zero(); MAX_MONOMIALS];
-        for p in &ws.points {
-            basis.values(p.x * inv, p.y * inv, &mut m);
-            ws.lsq.rows.extend_from_slice(&m[..k]);
+        ws.lsq.rows.resize(k * ws.points.len(), T::zero());
+        for (p, row) in ws.points.iter().zip(ws.lsq.rows.chunks_exact_mut(k)) {
+            basis.values(p.x * inv, p.y * inv, row);
             if let Some(w) = self.weight(p.norm(), scale) {
                 ws.lsq.weights.push(w);
             }
@@ -327,17 +329,8 @@ impl<T: Real> Context<'_, T> {
         let k = basis.len();
         self.load_projected(frame, ids, ws);
         self.design(scale, &basis, ws);
-        if !ws.lsq.is_finite() || !ws.heights.iter().all(|z| z.is_finite()) {
-            return Err(FitError::NonFinite { vertex: v });
-        }
-        let mut c = [T::zero(); MAX_MONOMIALS];
-        let info = ws
-            .lsq
-            .solve_rhs(k, &ws.heights, 1, self.options.rank_tolerance, &mut c);
-        if !c.iter().all(|x| x.is_finite()) {
-            return Err(FitError::NonFinite { vertex: v });
-        }
-        Ok((HeightPatch::new(frame.origin, frame.axes(), basis, c), info))
+        let tol = self.options.rank_tolerance;
+        solve_height(v, &mut ws.lsq, &ws.heights, k, frame, basis, tol)
     }
 
     fn fit_jet(
@@ -382,20 +375,42 @@ impl<T: Real> Context<'_, T> {
             };
             return fallback_to_low(self, ws, fb, None);
         }
+        // The system of the whole stencil, of which the degree-2 system on the 2-ring is a
+        // part: the 2-ring is a prefix of the stencil and the quadratic monomials come first in
+        // every basis (same values, same weights, so the same bits as loading it apart).
+        let basis = MonomialBasis::new(degree, scale);
+        let k = basis.len();
+        self.load_projected(&frame, ids, ws);
+        self.design(scale, &basis, ws);
+        let n_low = low.len();
+        let k_low = MonomialBasis::<T>::new(2, scale).len();
+        ws.low.rows.clear();
+        for row in ws.lsq.rows.chunks_exact(k).take(n_low) {
+            ws.low.rows.extend_from_slice(&row[..k_low]);
+        }
+        ws.low.weights.clear();
+        ws.low
+            .weights
+            .extend(ws.lsq.weights.iter().take(n_low).copied());
+        let tol = self.options.rank_tolerance;
+        let low_basis = MonomialBasis::new(2, scale);
+        let heights = &ws.heights[..n_low];
+        let (low_patch, low_info) =
+            solve_height(v, &mut ws.low, heights, k_low, &frame, low_basis, tol)?;
         // Curvature extent: κ of the degree-2 jet on the 2-ring, ρ the stencil's largest
         // projected radius.
-        let (low_patch, low_info) = self.solve_jet(v, &frame, low, 2, scale, ws)?;
         let kappa = JetGeometry::try_new(&low_patch.jet(T::zero(), T::zero()))
             .map(|g| {
                 let p = g.principal_curvatures();
                 p.k1.abs().max(p.k2.abs())
             })
             .map_err(|source| FitError::Operator { vertex: v, source })?;
-        let rho = ids.iter().fold(T::zero(), |r, &w| {
-            r.max(frame.project(&self.positions[w.index()]).norm())
-        });
+        let rho = ws.points.iter().fold(T::zero(), |r, p| r.max(p.norm()));
         let kappa_rho = to_f64(kappa * rho);
         if kappa_rho > self.options.max_kappa_rho {
+            ws.ids.truncate(n_low);
+            ws.points.truncate(n_low);
+            ws.heights.truncate(n_low);
             let mut report = self.report(
                 v,
                 PatchKind::TangentJet { degree: 2 },
@@ -407,7 +422,7 @@ impl<T: Real> Context<'_, T> {
             report.kappa_rho = Some(kappa_rho);
             return Ok((Patch::Height(low_patch), report));
         }
-        let (patch, info) = self.solve_jet(v, &frame, ids, degree, scale, ws)?;
+        let (patch, info) = solve_height(v, &mut ws.lsq, &ws.heights, k, &frame, basis, tol)?;
         let mut report = self.report(v, PatchKind::TangentJet { degree }, rings, info, ids.len());
         report.kappa_rho = Some(kappa_rho);
         Ok((Patch::Height(patch), report))
@@ -448,6 +463,28 @@ impl<T: Real> Context<'_, T> {
             _ => Err(FitError::Unfitted { vertex: v }),
         }
     }
+}
+
+/// Solves the loaded height system (`lsq`, `heights`) for the jet of `basis` (`k` monomials)
+/// over `frame`, refusing non-finite systems and coefficients.
+fn solve_height<T: Real>(
+    v: VertexId,
+    lsq: &mut Lsq<T>,
+    heights: &[T],
+    k: usize,
+    frame: &TangentFrame<T>,
+    basis: MonomialBasis<T>,
+    rank_tolerance: f64,
+) -> Result<(HeightPatch<T>, LsqInfo), FitError> {
+    if !lsq.is_finite() || !heights.iter().all(|z| z.is_finite()) {
+        return Err(FitError::NonFinite { vertex: v });
+    }
+    let mut c = [T::zero(); MAX_MONOMIALS];
+    let info = lsq.solve_rhs(k, heights, 1, rank_tolerance, &mut c);
+    if !c.iter().all(|x| x.is_finite()) {
+        return Err(FitError::NonFinite { vertex: v });
+    }
+    Ok((HeightPatch::new(frame.origin, frame.axes(), basis, c), info))
 }
 
 /// Quadric: coefficients of the unscaled monomials `(s, t, s², st, t²)` from those of
