@@ -324,6 +324,18 @@ impl<T: Real> BlendedPoint<T> {
     /// `o` ∈ (value, ∇f_x, ∇f_y, ∇f_z, Δf) `= Σ_c Σ_k w[c][o][k] · coefficient_k(f_c)`.
     pub fn field_functionals(&self) -> [[[T; MAX_MONOMIALS + 1]; 5]; 3] {
         let e = output_functionals(&self.geometry);
+        // The jet components each output uses (the value only its value, the gradient only the
+        // first derivatives): zero weights add nothing to the sums and are skipped.
+        let mut used = [[0usize; 6]; 5];
+        let mut n_used = [0usize; 5];
+        for (o, e_o) in e.iter().enumerate() {
+            for (d, &x) in e_o.iter().enumerate() {
+                if x != T::zero() {
+                    used[o][n_used[o]] = d;
+                    n_used[o] += 1;
+                }
+            }
+        }
         let mut out = [[[T::zero(); MAX_MONOMIALS + 1]; 5]; 3];
         for c in 0..3 {
             let o = self.maps[c].origin;
@@ -332,9 +344,9 @@ impl<T: Real> BlendedPoint<T> {
             for (k, jet) in jets.iter().enumerate().take(self.bases[c].len() + 1) {
                 let j = jet.reparametrize(&self.maps[c].linear);
                 let v = [j.f, j.f_s, j.f_t, j.f_ss, j.f_st, j.f_tt];
-                for (row, e_o) in out[c].iter_mut().zip(&e) {
+                for (o, (row, e_o)) in out[c].iter_mut().zip(&e).enumerate() {
                     let mut acc = T::zero();
-                    for d in 0..6 {
+                    for &d in &used[o][..n_used[o]] {
                         acc += e_o[d] * v[d];
                     }
                     row[k] = acc * b;

@@ -105,9 +105,12 @@
 //! ```
 //!
 //! ## Speed of the sparse path
-//! [`SparseEvaluation::assemble`] merges, per point, the three corners' rows of the fitting
-//! matrix (which share their columns) instead of sorting their entries; see
-//! `docs/PERFORMANCE.md` for the time per point with the degree-4 stencil.
+//! [`SparseEvaluation::assemble`] works out the column structure of a face once (the sorted
+//! union of its three corners' columns, which the rows of each corner share) for the run of
+//! points in that face, combines each corner's rows of the fitting matrix into the five outputs
+//! in registers, adds them into a dense accumulator over the union, and writes the rows in
+//! place into the final arrays; see `docs/PERFORMANCE.md` for the time per point with the
+//! degree-4 stencil.
 #![deny(missing_docs)]
 
 mod blend;
