@@ -180,9 +180,12 @@ impl<T: Real> Lsq<T> {
         const W: usize = NORMAL_WIDTH;
         let m = self.rows.len() / k;
         // Per row: 16 design values, then 16 values `a_jr w_j²`, as the sums use them.
+        // The buffer only grows, and its padding is never cleared: a padded column only
+        // feeds sums that are not stored.
         let mut padded = std::mem::take(&mut self.scratch);
-        padded.clear();
-        padded.resize(2 * W * m, T::zero());
+        if padded.len() < 2 * W * m {
+            padded.resize(2 * W * m, T::zero());
+        }
         for (j, (a, out)) in self
             .rows
             .chunks_exact(k)
@@ -204,7 +207,7 @@ impl<T: Real> Lsq<T> {
             for cb in rb..blocks {
                 let (r0, c0) = (rb * B, cb * B);
                 let mut acc = [[T::zero(); B]; B];
-                for row in padded.chunks_exact(2 * W) {
+                for row in padded.chunks_exact(2 * W).take(m) {
                     let a: &[T; B] = row[c0..c0 + B].try_into().unwrap_or(&zero);
                     let ar: &[T; B] = row[W + r0..W + r0 + B].try_into().unwrap_or(&zero);
                     for u in 0..B {
@@ -308,7 +311,8 @@ impl<T: Real> Lsq<T> {
             // left in the scratch), then `c = N⁻¹ b` with the rows of the symmetric `N⁻¹`:
             // both sums in order, the sums of different entries side by side.
             let mut b = [[T::zero(); MAX_MONOMIALS]; 3];
-            for (j, row) in self.scratch.chunks_exact(2 * NORMAL_WIDTH).enumerate() {
+            let rows = self.scratch.chunks_exact(2 * NORMAL_WIDTH).take(m);
+            for (j, row) in rows.enumerate() {
                 let wa = &row[NORMAL_WIDTH..NORMAL_WIDTH + k];
                 for (c, bc) in b.iter_mut().enumerate().take(r) {
                     let yc = y[j * r + c];
