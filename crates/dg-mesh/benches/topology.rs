@@ -1,5 +1,7 @@
 //! Topology construction and polar coordinates on icospheres of 327k and 1.3M faces,
-//! parallel (rayon default pool) and sequential (one-thread pool / sequential path).
+//! parallel (rayon default pool) and sequential (one-thread pool / sequential path); topology
+//! construction of a bipyramid whose two apexes have valence 300k (the high-valence case,
+//! `O(d log d)` per vertex).
 
 use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
 use dg_core::Parallelism;
@@ -44,6 +46,15 @@ fn bench_topology(c: &mut Criterion) {
             )
         });
     }
+    let bipyramid = generators::bipyramid::<f64>(300_000, 0.5).unwrap();
+    let input = || (bipyramid.positions().to_vec(), bipyramid.faces().to_vec());
+    group.bench_function(BenchmarkId::new("bipyramid/parallel", 300_000), |b| {
+        b.iter_batched(
+            input,
+            |(p, f)| black_box(TriMesh::try_new(p, f).unwrap()),
+            BatchSize::LargeInput,
+        )
+    });
     group.finish();
 }
 

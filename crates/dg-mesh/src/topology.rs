@@ -13,8 +13,11 @@
 //! origin `c` of the incoming half-edge `c→a` of the same face, so a vertex sees all its
 //! outgoing and incoming half-edges locally: the twin of `a→b` is the incoming `b→a` of the same
 //! bucket, and counting the entries to and from `b` reveals non-manifold edges and flipped
-//! faces. The fans are walked in the same buckets (the next half-edge counter-clockwise after
-//! `a→b` is `a→c`). Both passes run over blocks of vertices in parallel (rayon), each block
+//! faces. Above valence 16 the counts come from sorting the bucket's entries by destination
+//! and by incoming origin and merging the two lists, so a vertex of valence `d` costs
+//! `O(d log d)` (a fan of valence 300k builds in a fraction of a second), below it from direct
+//! scans. The same matching records each entry's successor in its fan (the next half-edge
+//! counter-clockwise after `a→b` is `a→c`), and the fans are walked along those successors. Both passes run over blocks of vertices in parallel (rayon), each block
 //! writing its own slice of the flat arrays, so the result is identical to a sequential build.
 //! Edges are numbered in half-edge order after a prefix sum over chunk counts.
 
@@ -159,50 +162,50 @@ impl Topology {
         drop(cursor);
         let range = |v: usize| offsets[v] as usize..offsets[v + 1] as usize;
 
-        // 2. Twins (in slot order) and boundary flags, per vertex, in parallel blocks. For
-        //    `a→b` in slot `i`: `n_ab` outgoing half-edges of `a` go to `b`, `n_ba` incoming
-        //    ones come from `b`; more than two in all is a non-manifold edge, two in the same
-        //    direction a flipped face.
+        // 2. Twins (in slot order), boundary flags and each slot's successor in the fan, per
+        //    vertex, in parallel blocks. For `a→b` in slot `i`: `n_ab` outgoing half-edges of
+        //    `a` go to `b`, `n_ba` incoming ones come from `b`; more than two in all is a
+        //    non-manifold edge, two in the same direction a flipped face. The counts come from
+        //    sorting the vertex's slots by destination and by incoming origin
+        //    (`O(d log d)` for valence `d`, see `match_vertex`).
         let mut slot_twin = vec![NONE; nh];
+        let mut slot_next = vec![NONE; nh];
         let mut boundary = vec![false; n_vertices];
         let first_error = {
             let mut blocks = Vec::with_capacity(n_vertices / VERTEX_BLOCK + 1);
             let (mut twin_rest, mut flag_rest) = (&mut slot_twin[..], &mut boundary[..]);
+            let mut next_rest = &mut slot_next[..];
             let mut first = 0;
             while first < n_vertices {
                 let end = (first + VERTEX_BLOCK).min(n_vertices);
                 let n_slots = (offsets[end] - offsets[first]) as usize;
                 let (bt, rt) = std::mem::take(&mut twin_rest).split_at_mut(n_slots);
+                let (bn, rn) = std::mem::take(&mut next_rest).split_at_mut(n_slots);
                 let (bf, rf) = std::mem::take(&mut flag_rest).split_at_mut(end - first);
                 twin_rest = rt;
+                next_rest = rn;
                 flag_rest = rf;
-                blocks.push((first, end, bt, bf));
+                blocks.push((first, end, bt, bn, bf));
                 first = end;
             }
             blocks
                 .into_par_iter()
-                .map(|(first, end, twins, flags)| {
+                .map(|(first, end, twins, nexts, flags)| {
                     let base = offsets[first] as usize;
+                    let mut scratch = MatchScratch::default();
                     let mut error: Option<u32> = None;
                     for a in first..end {
                         let r = range(a);
-                        for i in r.clone() {
-                            let b = bucket[i][1];
-                            let n_ab = bucket[r.clone()].iter().filter(|e| e[1] == b).count();
-                            let mut n_ba = 0;
-                            let mut twin = NONE;
-                            for j in r.clone() {
-                                if bucket[j][2] == b {
-                                    n_ba += 1;
-                                    twin = prev_he(bucket[j][0]);
-                                }
-                            }
-                            if n_ab + n_ba > 2 || n_ab > 1 {
-                                error = Some(error.map_or(bucket[i][0], |e| e.min(bucket[i][0])));
-                            } else if twin == NONE {
-                                flags[a - first] = true;
-                            }
-                            twins[i - base] = twin;
+                        let local = r.start - base..r.end - base;
+                        let m = match_vertex(
+                            &bucket[r],
+                            &mut twins[local.clone()],
+                            &mut nexts[local],
+                            &mut scratch,
+                        );
+                        flags[a - first] = m.boundary;
+                        if let Some(h) = m.error {
+                            error = Some(error.map_or(h, |e| e.min(h)));
                         }
                     }
                     error
@@ -285,6 +288,7 @@ impl Topology {
                 for v in block.first..block.end {
                     let r = range(v);
                     let entries = &bucket[r.clone()];
+                    let nexts = &slot_next[r.clone()];
                     let deg = r.len();
                     let is_boundary = boundary[v];
                     let n_fan = deg + usize::from(is_boundary);
@@ -312,11 +316,11 @@ impl Topology {
                         ns[count] = VertexId(entries[i][1]);
                         count += 1;
                         // The next half-edge counter-clockwise is v→c, the twin of c→v.
-                        let c = entries[i][2];
-                        match entries.iter().position(|e| e[1] == c) {
+                        let j = nexts[i];
+                        match (j != NONE).then_some(j as usize) {
                             None => {
                                 if is_boundary && count == deg {
-                                    ns[count] = VertexId(c);
+                                    ns[count] = VertexId(entries[i][2]);
                                     break true;
                                 }
                                 break false;
@@ -329,7 +333,7 @@ impl Topology {
                     if !ok {
                         return Some(MeshError::NonManifoldVertex {
                             vertex: VertexId(v as u32),
-                            n_fans: count_fans(entries).max(2),
+                            n_fans: count_fans(nexts, &slot_twin[r.clone()]).max(2),
                         });
                     }
                 }
@@ -340,7 +344,7 @@ impl Topology {
         if let Some(err) = walk_error {
             return Err(err);
         }
-        drop((bucket, slot_twin));
+        drop((bucket, slot_twin, slot_next));
 
         // 4. Edges: the first half-edge of each pair names the edge; ids in half-edge order,
         //    assigned per chunk after a prefix sum of the chunk counts.
@@ -694,17 +698,17 @@ impl Topology {
     }
 }
 
-/// Counts the separate fans of faces around a vertex from its bucket (entries `[h, b, c]` as
-/// in the construction; slow path, only used to describe a non-manifold vertex).
-fn count_fans(entries: &[[u32; 3]]) -> usize {
-    let n = entries.len();
+/// Counts the separate fans of faces around a vertex from its slots' fan successors `next`
+/// and twins (as in the construction; slow path, only used to describe a non-manifold vertex).
+fn count_fans(next: &[u32], twins: &[u32]) -> usize {
+    let n = next.len();
     let mut visited = vec![false; n];
     let walk = |start: usize, visited: &mut Vec<bool>| {
         let mut i = start;
         loop {
             visited[i] = true;
-            match entries.iter().position(|e| e[1] == entries[i][2]) {
-                Some(j) if !visited[j] => i = j,
+            match next[i] {
+                j if j != NONE && !visited[j as usize] => i = j as usize,
                 _ => break,
             }
         }
@@ -712,7 +716,7 @@ fn count_fans(entries: &[[u32; 3]]) -> usize {
     let mut n_fans = 0;
     // Fans that start at a boundary half-edge (no incoming twin), then closed fans.
     for i in 0..n {
-        if !visited[i] && !entries.iter().any(|e| e[2] == entries[i][1]) {
+        if !visited[i] && twins[i] == NONE {
             n_fans += 1;
             walk(i, &mut visited);
         }
@@ -724,4 +728,210 @@ fn count_fans(entries: &[[u32; 3]]) -> usize {
         }
     }
     n_fans
+}
+
+/// Below this valence a vertex's slots are matched by direct scans (`O(d²)`, fastest for the
+/// usual valences), above it by sorting (`O(d log d)`); both give the same results.
+const SORT_VALENCE: usize = 16;
+
+/// Reusable buffers of [`match_vertex`] (one per parallel block).
+#[derive(Default)]
+struct MatchScratch {
+    by_dest: Vec<u64>,
+    by_in: Vec<u64>,
+}
+
+/// What [`match_vertex`] found at one vertex.
+#[derive(Debug, PartialEq, Eq)]
+struct VertexMatch {
+    /// Some outgoing half-edge has no twin (and no error was found).
+    boundary: bool,
+    /// The smallest outgoing half-edge on a non-manifold edge or next to a flipped face.
+    error: Option<u32>,
+}
+
+/// Matches the outgoing and incoming half-edges of one vertex `a` from its bucket `entries`
+/// (slot `i` holds `[h, b, c]`: `h = a→b` and the origin `c` of `prev(h) = c→a`; slots sorted
+/// by `h`). Writes per slot:
+/// - `twins[i]`: the twin `b→a` of `a→b`, i.e. `prev(h_j)` for the last slot `j` with
+///   `c_j = b`, or `NONE`;
+/// - `next[i]`: the first slot `j` with `b_j = c_i` (the next outgoing half-edge
+///   counter-clockwise, `a→c`), or `NONE`.
+///
+/// Direct scans for small valences, sorting by destination and by incoming origin then a merge
+/// of the two sorted lists for large ones.
+fn match_vertex(
+    entries: &[[u32; 3]],
+    twins: &mut [u32],
+    next: &mut [u32],
+    scratch: &mut MatchScratch,
+) -> VertexMatch {
+    if entries.len() <= SORT_VALENCE {
+        match_vertex_scan(entries, twins, next)
+    } else {
+        match_vertex_sorted(entries, twins, next, scratch)
+    }
+}
+
+/// [`match_vertex`] by direct scans of the bucket, `O(d²)`.
+fn match_vertex_scan(entries: &[[u32; 3]], twins: &mut [u32], next: &mut [u32]) -> VertexMatch {
+    let mut result = VertexMatch {
+        boundary: false,
+        error: None,
+    };
+    for (i, e) in entries.iter().enumerate() {
+        let b = e[1];
+        let n_ab = entries.iter().filter(|f| f[1] == b).count();
+        let mut n_ba = 0;
+        let mut twin = NONE;
+        for f in entries {
+            if f[2] == b {
+                n_ba += 1;
+                twin = prev_he(f[0]);
+            }
+        }
+        if n_ab + n_ba > 2 || n_ab > 1 {
+            result.error = Some(result.error.map_or(e[0], |x| x.min(e[0])));
+        } else if twin == NONE {
+            result.boundary = true;
+        }
+        twins[i] = twin;
+        next[i] = entries
+            .iter()
+            .position(|f| f[1] == e[2])
+            .map_or(NONE, |j| j as u32);
+    }
+    result
+}
+
+/// [`match_vertex`] by sorting, `O(d log d)`: the slots are sorted by `(b, i)` and by
+/// `(c, i)` and the two lists merged, so each destination `b` meets its group of incoming
+/// origins `c = b` once.
+fn match_vertex_sorted(
+    entries: &[[u32; 3]],
+    twins: &mut [u32],
+    next: &mut [u32],
+    scratch: &mut MatchScratch,
+) -> VertexMatch {
+    let key = |v: u32, i: usize| (u64::from(v) << 32) | i as u64;
+    let vertex = |k: u64| (k >> 32) as u32;
+    let slot = |k: u64| (k & u64::from(u32::MAX)) as usize;
+    let (by_dest, by_in) = (&mut scratch.by_dest, &mut scratch.by_in);
+    by_dest.clear();
+    by_in.clear();
+    by_dest.extend(entries.iter().enumerate().map(|(i, e)| key(e[1], i)));
+    by_in.extend(entries.iter().enumerate().map(|(i, e)| key(e[2], i)));
+    by_dest.sort_unstable();
+    by_in.sort_unstable();
+    let mut result = VertexMatch {
+        boundary: false,
+        error: None,
+    };
+    let (n, mut p, mut q) = (entries.len(), 0, 0);
+    while p < n {
+        let b = vertex(by_dest[p]);
+        let p_end = p + by_dest[p..].iter().take_while(|&&k| vertex(k) == b).count();
+        // Incoming origins below `b` have no outgoing half-edge to them.
+        while q < n && vertex(by_in[q]) < b {
+            next[slot(by_in[q])] = NONE;
+            q += 1;
+        }
+        let q_start = q;
+        while q < n && vertex(by_in[q]) == b {
+            // The first slot (smallest index) going to `b`.
+            next[slot(by_in[q])] = slot(by_dest[p]) as u32;
+            q += 1;
+        }
+        let (n_ab, n_ba) = (p_end - p, q - q_start);
+        // The last incoming slot from `b` in slot order, as the scan finds it.
+        let twin = if n_ba == 0 {
+            NONE
+        } else {
+            prev_he(entries[slot(by_in[q - 1])][0])
+        };
+        if n_ab + n_ba > 2 || n_ab > 1 {
+            // Slots are sorted by half-edge id: the group's first slot has the smallest.
+            let h = entries[slot(by_dest[p])][0];
+            result.error = Some(result.error.map_or(h, |x| x.min(h)));
+        } else if twin == NONE {
+            result.boundary = true;
+        }
+        for &k in &by_dest[p..p_end] {
+            twins[slot(k)] = twin;
+        }
+        p = p_end;
+    }
+    for &k in &by_in[q..] {
+        next[slot(k)] = NONE;
+    }
+    result
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Random buckets (half-edges ascending, destinations and incoming origins drawn from few
+    /// vertices so that repeats, missing twins and defects all occur): the scan and the sorted
+    /// matching must agree on every output.
+    #[test]
+    fn sorted_matching_equals_scan() {
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut rand = |m: u32| {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            ((state >> 33) % u64::from(m)) as u32
+        };
+        let mut scratch = MatchScratch::default();
+        let mut n_errors = 0;
+        let mut n_boundary = 0;
+        for case in 0..3000 {
+            let d = (case % 70) as usize;
+            let n_other = 2 + rand(2 * d as u32 + 2);
+            let mut h = 0;
+            let entries: Vec<[u32; 3]> = if case % 2 == 0 {
+                (0..d)
+                    .map(|_| {
+                        h += 1 + rand(5);
+                        let b = rand(n_other);
+                        let c = (b + 1 + rand(n_other - 1)) % n_other;
+                        [h, b, c]
+                    })
+                    .collect()
+            } else {
+                // A manifold fan: faces (a, v_i, v_{i+1}) around a ring of d + 1 neighbours
+                // (closed when `case % 4 == 1`, open otherwise), in a shuffled slot order.
+                let ring: Vec<u32> = (0..=d as u32).map(|i| (i + 3) % (d as u32 + 1)).collect();
+                let closed = case % 4 == 1 && d >= 3;
+                let mut faces: Vec<[u32; 2]> = (0..d)
+                    .map(|i| {
+                        let j = if closed { (i + 1) % d } else { i + 1 };
+                        [ring[i], ring[j]]
+                    })
+                    .collect();
+                for i in (1..faces.len()).rev() {
+                    faces.swap(i, rand(i as u32 + 1) as usize);
+                }
+                faces
+                    .iter()
+                    .map(|&[b, c]| {
+                        h += 1 + rand(5);
+                        [h, b, c]
+                    })
+                    .collect()
+            };
+            let (mut t1, mut n1) = (vec![0; d], vec![0; d]);
+            let (mut t2, mut n2) = (vec![1; d], vec![1; d]);
+            let m1 = match_vertex_scan(&entries, &mut t1, &mut n1);
+            let m2 = match_vertex_sorted(&entries, &mut t2, &mut n2, &mut scratch);
+            assert_eq!(m1, m2, "case {case}: {entries:?}");
+            assert_eq!(t1, t2, "case {case}: twins of {entries:?}");
+            assert_eq!(n1, n2, "case {case}: successors of {entries:?}");
+            n_errors += usize::from(m1.error.is_some());
+            n_boundary += usize::from(m1.boundary);
+        }
+        // Both outcomes were exercised.
+        assert!(n_errors > 0 && n_boundary > 0);
+    }
 }

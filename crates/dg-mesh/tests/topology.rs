@@ -2,7 +2,8 @@
 
 use crate::real_tests;
 use dg_core::Real;
-use dg_mesh::{EdgeId, FaceId, TriMesh, VertexId, generators};
+use dg_core::Vector3;
+use dg_mesh::{EdgeId, FaceId, MeshError, TriMesh, VertexId, generators};
 
 /// Checks every documented invariant of the fans and face neighbours of `mesh`.
 pub fn check_topology_invariants<T: Real>(mesh: &TriMesh<T>) {
@@ -161,3 +162,124 @@ real_tests!(
     bounded_surfaces,
     parallel_build_is_deterministic
 );
+
+/// Valence of the high-valence fans below: far above the threshold where the construction
+/// switches from scans to sorting, and large enough that a quadratic build would be slow.
+const HIGH_VALENCE: usize = 50_000;
+
+/// Rim `0..n` on the unit circle and an apex `n` above it: the cone fan `(k, k+1, apex)`.
+fn cone_fan(n: usize) -> (Vec<Vector3<f64>>, Vec<[u32; 3]>) {
+    let mut p: Vec<Vector3<f64>> = (0..n)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / n as f64;
+            Vector3::new(a.cos(), a.sin(), 0.0)
+        })
+        .collect();
+    p.push(Vector3::new(0.0, 0.0, 1.0));
+    let apex = n as u32;
+    let f = (0..n as u32)
+        .map(|k| [k, (k + 1) % n as u32, apex])
+        .collect();
+    (p, f)
+}
+
+#[test]
+fn high_valence_bipyramid_has_twins_and_fans() {
+    let n = HIGH_VALENCE;
+    let mesh = generators::bipyramid::<f64>(n, 0.5).unwrap();
+    check_topology_invariants(&mesh);
+    let topo = mesh.topology();
+    let (top, bottom) = (VertexId(n as u32), VertexId(n as u32 + 1));
+    // Closed sphere: no boundary, E = 3F/2, genus 0.
+    assert_eq!(topo.n_boundary_edges(), 0);
+    assert_eq!(topo.n_edges(), 3 * n);
+    assert_eq!(topo.genus(), Some(0));
+    assert!(!topo.is_boundary_vertex(top) && !topo.is_boundary_vertex(bottom));
+    // Top faces (k, k+1, top) are faces 2k: the fan of the top apex runs 0, 1, .., n-1; the
+    // bottom faces (k+1, k, bottom) turn the other way, starting in face 1 at rim vertex 1.
+    let rim: Vec<VertexId> = (0..n as u32).map(VertexId).collect();
+    assert_eq!(topo.vertex_fan(top), &rim[..]);
+    let down: Vec<VertexId> = (0..n as u32)
+        .map(|m| VertexId((n as u32 + 1 - m) % n as u32))
+        .collect();
+    assert_eq!(topo.vertex_fan(bottom), &down[..]);
+    // Every top face meets the next top face across its edge (k+1, top) and the bottom face
+    // below it across its rim edge (k, k+1).
+    for k in 0..n {
+        let f = FaceId(2 * k as u32);
+        assert_eq!(
+            topo.face_neighbours(f),
+            [
+                Some(FaceId(2 * k as u32 + 1)),
+                Some(FaceId((2 * ((k + 1) % n)) as u32)),
+                Some(FaceId((2 * ((k + n - 1) % n)) as u32)),
+            ]
+        );
+    }
+}
+
+#[test]
+fn high_valence_cone_has_boundary_rim() {
+    let n = HIGH_VALENCE;
+    let (p, f) = cone_fan(n);
+    let mesh = TriMesh::try_new(p, f).unwrap();
+    check_topology_invariants(&mesh);
+    let topo = mesh.topology();
+    let apex = VertexId(n as u32);
+    // A disc: the apex is interior, the rim is one boundary loop of n edges.
+    assert!(!topo.is_boundary_vertex(apex));
+    assert_eq!(topo.vertex_degree(apex), n);
+    assert_eq!(topo.n_boundary_edges(), n);
+    assert_eq!(topo.boundary_loops().len(), 1);
+    assert_eq!(topo.euler_characteristic(), 1);
+    assert!((0..n as u32).all(|k| topo.is_boundary_vertex(VertexId(k))));
+    let rim: Vec<VertexId> = (0..n as u32).map(VertexId).collect();
+    assert_eq!(topo.vertex_fan(apex), &rim[..]);
+}
+
+#[test]
+fn high_valence_defects_are_the_first_ones() {
+    let n = HIGH_VALENCE;
+    let top = n as u32;
+    // A third face on rim edge (0, 1): the smallest bad half-edge is 0→1 of face 0.
+    let mesh = generators::bipyramid::<f64>(n, 0.5).unwrap();
+    let mut faces = mesh.faces().to_vec();
+    faces.push([0, 1, top]);
+    let err = TriMesh::try_new(mesh.positions().to_vec(), faces).unwrap_err();
+    assert_eq!(
+        err,
+        MeshError::NonManifoldEdge {
+            edge: [VertexId(0), VertexId(1)],
+            n_faces: 3
+        }
+    );
+    // Top face 2k flipped to (k+1, k, top): its k→top runs parallel to k→top of face 2k-2,
+    // the smallest bad half-edge (3 (2k-2) + 1).
+    let k = n as u32 / 2;
+    let mut faces = mesh.faces().to_vec();
+    faces[2 * k as usize] = [k + 1, k, top];
+    let err = TriMesh::try_new(mesh.positions().to_vec(), faces).unwrap_err();
+    assert_eq!(
+        err,
+        MeshError::InconsistentOrientation {
+            face: FaceId(2 * k - 2),
+            other: FaceId(2 * k),
+            edge: [VertexId(k), VertexId(top)],
+        }
+    );
+    // Two cones sharing their apex: one vertex with two closed fans.
+    let (mut p, mut f) = cone_fan(n);
+    let apex = n as u32;
+    let second: Vec<Vector3<f64>> = p[..n].iter().map(|q| q * 2.0 + Vector3::z()).collect();
+    p.extend(second);
+    let m = n as u32 + 1;
+    f.extend((0..n as u32).map(|k| [m + k, m + (k + 1) % n as u32, apex]));
+    let err = TriMesh::try_new(p, f).unwrap_err();
+    assert_eq!(
+        err,
+        MeshError::NonManifoldVertex {
+            vertex: VertexId(apex),
+            n_fans: 2
+        }
+    );
+}
