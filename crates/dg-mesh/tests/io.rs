@@ -810,3 +810,93 @@ fn test_meshes_load_with_their_listed_counts() {
     }
     assert!(n_meshes > 0, "meshes.csv lists meshes");
 }
+
+/// `bytes` with every `\n` of its header (up to and including the one after `end_header`)
+/// replaced by `eol`, after `prefix`; the body is kept as it is.
+fn with_header_line_ends(bytes: &[u8], eol: &[u8], prefix: &[u8]) -> Vec<u8> {
+    let marker = b"end_header\n";
+    let end = bytes
+        .windows(marker.len())
+        .position(|w| w == marker)
+        .expect("a PLY header")
+        + marker.len();
+    let mut out = prefix.to_vec();
+    for &b in &bytes[..end] {
+        if b == b'\n' {
+            out.extend_from_slice(eol);
+        } else {
+            out.push(b);
+        }
+    }
+    out.extend_from_slice(&bytes[end..]);
+    out
+}
+
+#[test]
+fn ply_headers_with_any_line_end_and_a_byte_order_mark_read_the_same() {
+    let mesh = sphere::<f64>();
+    for encoding in [
+        Encoding::Ascii,
+        Encoding::BinaryLittleEndian,
+        Encoding::BinaryBigEndian,
+    ] {
+        let bytes = write_to_vec(&mesh, Format::Ply, &WriteOptions::new().encoding(encoding));
+        let lf = parse_mesh_bytes::<f64>(&bytes, Format::Ply, "lf").unwrap();
+        for eol in [&b"\n"[..], b"\r", b"\r\n"] {
+            for bom in [&b""[..], b"\xEF\xBB\xBF"] {
+                let file = if encoding == Encoding::Ascii {
+                    // A text file has the same line end in its body.
+                    let mut file = bom.to_vec();
+                    for &b in &bytes {
+                        if b == b'\n' {
+                            file.extend_from_slice(eol);
+                        } else {
+                            file.push(b);
+                        }
+                    }
+                    file
+                } else {
+                    with_header_line_ends(&bytes, eol, bom)
+                };
+                let back = parse_mesh_bytes::<f64>(&file, Format::Ply, "t").unwrap();
+                assert_eq!(back.positions, lf.positions, "{encoding:?} {eol:?} {bom:?}");
+                assert_eq!(back.faces, lf.faces, "{encoding:?} {eol:?} {bom:?}");
+                let loaded = read_ply::<f64>(&file[..]).unwrap();
+                assert_eq!(loaded.mesh.n_faces(), mesh.n_faces());
+            }
+        }
+    }
+}
+
+#[test]
+fn binary_ply_body_starting_with_a_line_end_byte_is_read_whole() {
+    // One triangle whose first coordinate's first byte (little endian) is `\n` or `\r`: the
+    // body starts right after the `end_header` terminator, whatever it is.
+    for first_byte in [0x0a_u32, 0x0d] {
+        let x = f32::from_bits(0x3f80_0000 | first_byte);
+        let corners = [[x, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]];
+        let mut lf = b"ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n\
+            property float y\nproperty float z\nelement face 1\n\
+            property list uchar int vertex_indices\nend_header\n"
+            .to_vec();
+        for c in corners {
+            for v in c {
+                lf.extend_from_slice(&v.to_le_bytes());
+            }
+        }
+        lf.push(3);
+        for i in 0..3_i32 {
+            lf.extend_from_slice(&i.to_le_bytes());
+        }
+        for eol in [&b"\n"[..], b"\r", b"\r\n"] {
+            for bom in [&b""[..], b"\xEF\xBB\xBF"] {
+                let file = with_header_line_ends(&lf, eol, bom);
+                let raw = parse_mesh_bytes::<f64>(&file, Format::Ply, "t").unwrap();
+                let expected: Vec<[f64; 3]> = corners.iter().map(|c| c.map(f64::from)).collect();
+                let got: Vec<[f64; 3]> = raw.positions.iter().map(as_f64).collect();
+                assert_eq!(got, expected, "{first_byte:#x} {eol:?} {bom:?}");
+                assert_eq!(raw.faces, vec![[0, 1, 2]]);
+            }
+        }
+    }
+}

@@ -21,7 +21,9 @@
 //! [`read_mesh_repaired`] repairs them into a manifold mesh ([`crate::repair()`]).
 //!
 //! Text formats accept `\n`, `\r\n` and lone `\r` line ends and a UTF-8 byte-order mark; a
-//! file that is not text (UTF-16, binary data) is refused with a message that says so. Coordinates are parsed as `f64` (correctly rounded for
+//! file that is not text (UTF-16, binary data) is refused with a message that says so. So does
+//! a PLY header, ASCII or binary: its `ply` line fixes the line end of the header, and a binary
+//! body starts right after the terminator of `end_header` (`\r\n` counts as one). Coordinates are parsed as `f64` (correctly rounded for
 //! text, exact for binary) and converted to `T`, so binary `float`/`double` data and shortest
 //! round-trip decimals come back bit-exact.
 //!

@@ -114,20 +114,49 @@ pub(crate) struct Element {
 pub(crate) struct Header {
     pub(crate) encoding: Encoding,
     pub(crate) elements: Vec<Element>,
-    /// Byte offset of the body (just after the `end_header` line terminator).
+    /// Byte offset of the body (just after the `end_header` line terminator), from the start
+    /// of the file (a byte-order mark included).
     pub(crate) body_start: usize,
     /// The number of header lines (the body of an ASCII file starts on the next line).
     pub(crate) n_lines: usize,
 }
 
+/// How the header's lines end, as its magic line `ply` shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum LineEnd {
+    /// `\n` (a `\r` before it is dropped, so `\r\n` lines may be mixed in).
+    Lf,
+    /// `\r\n` (read like [`LineEnd::Lf`]).
+    CrLf,
+    /// A lone `\r`, the old Mac line end.
+    Cr,
+}
+
+/// The UTF-8 byte-order mark some editors write at the start of a text file.
+const BOM: &[u8] = b"\xEF\xBB\xBF";
+
 /// Parses the header at the start of `bytes`.
+///
+/// A UTF-8 byte-order mark before `ply` is skipped. The magic line fixes the line end of the
+/// whole header: `ply\n` or `ply\r\n` (lines end at `\n`, a `\r` before it is dropped), or
+/// `ply\r` followed by anything but `\n` (lines end at a lone `\r`). The body starts right
+/// after the terminator of the `end_header` line, so a binary body whose first byte is `\n` or
+/// `\r` is read as it is. [`Header::body_start`] counts from the start of `bytes` (the mark
+/// included).
 pub(crate) fn parse_header(bytes: &[u8], file: &str) -> Result<Header, IoError> {
-    let crlf = if bytes.starts_with(b"ply\r\n") {
-        true
-    } else if bytes.starts_with(b"ply\n") {
-        false
+    let start = if bytes.starts_with(BOM) { BOM.len() } else { 0 };
+    let text = &bytes[start..];
+    let (line_end, magic_len) = if text.starts_with(b"ply\r\n") {
+        (LineEnd::CrLf, 5)
+    } else if text.starts_with(b"ply\n") {
+        (LineEnd::Lf, 4)
+    } else if text.starts_with(b"ply\r") {
+        (LineEnd::Cr, 4)
     } else {
-        let first = bytes.split(|&b| b == b'\n').next().unwrap_or(bytes);
+        let first = text
+            .split(|&b| b == b'\n' || b == b'\r')
+            .next()
+            .unwrap_or(text);
         return Err(malformed(
             file,
             Location::Line(1),
@@ -135,18 +164,26 @@ pub(crate) fn parse_header(bytes: &[u8], file: &str) -> Result<Header, IoError> 
             first,
         ));
     };
-    let mut pos = if crlf { 5 } else { 4 };
+    let terminator = if line_end == LineEnd::Cr {
+        b'\r'
+    } else {
+        b'\n'
+    };
+    let mut pos = start + magic_len;
     let mut line_no = 1;
     let mut encoding = None;
     let mut elements: Vec<Element> = Vec::new();
     loop {
         line_no += 1;
-        let Some(len) = bytes[pos..].iter().position(|&b| b == b'\n') else {
+        let Some(len) = bytes[pos..].iter().position(|&b| b == terminator) else {
             return Err(truncated(file, Location::Line(line_no), "`end_header`"));
         };
         let raw = &bytes[pos..pos + len];
         pos += len + 1;
-        let line = raw.strip_suffix(b"\r").unwrap_or(raw);
+        let line = match line_end {
+            LineEnd::Lf | LineEnd::CrLf => raw.strip_suffix(b"\r").unwrap_or(raw),
+            LineEnd::Cr => raw,
+        };
         let at = || Location::Line(line_no);
         let toks: Vec<&[u8]> = tokens(line).collect();
         match toks.first().copied() {
@@ -334,6 +371,38 @@ mod tests {
                 count: Scalar::U8,
                 item: Scalar::I32
             }
+        );
+    }
+
+    #[test]
+    fn any_line_end_and_a_byte_order_mark() {
+        let lf = b"ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty float x\n\
+            end_header\n";
+        let expected = parse_header(lf, "lf.ply").unwrap();
+        for eol in [&b"\r"[..], b"\r\n"] {
+            for bom in [&b""[..], BOM] {
+                let mut text = bom.to_vec();
+                for &b in lf {
+                    if b == b'\n' {
+                        text.extend_from_slice(eol);
+                    } else {
+                        text.push(b);
+                    }
+                }
+                // A binary body starting with the other line-end bytes is not eaten.
+                text.extend_from_slice(b"\n\r\n");
+                let h = parse_header(&text, "t.ply").unwrap();
+                assert_eq!(h.elements, expected.elements);
+                assert_eq!(h.n_lines, expected.n_lines);
+                assert_eq!(h.body_start, text.len() - 3, "{eol:?} {bom:?}");
+            }
+        }
+        let mut bom_lf = BOM.to_vec();
+        bom_lf.extend_from_slice(lf);
+        bom_lf.push(b'\r');
+        assert_eq!(
+            parse_header(&bom_lf, "t.ply").unwrap().body_start,
+            lf.len() + 3
         );
     }
 

@@ -220,7 +220,7 @@ pub(crate) fn parse_soup<T: Real>(bytes: &[u8], file: &str) -> Result<Parsed<T>,
             file: file.to_owned(),
         });
     }
-    if !bytes.starts_with(b"ply") {
+    if !super::super::text::strip_bom(bytes).starts_with(b"ply") {
         super::super::text::check_text(bytes, file)?;
     }
     let header = parse_header(bytes, file)?;
