@@ -108,6 +108,11 @@
 //! [`SparseEvaluation::assemble`] merges, per point, the three corners' rows of the fitting
 //! matrix (which share their columns) instead of sorting their entries; see
 //! `docs/PERFORMANCE.md` for the time per point with the degree-4 stencil.
+//!
+//! ## Features
+//! - `rand` (default): Poisson disk sampling ([`poisson_disk_samples`] and its options), seeded
+//!   dart throwing with `rand`/`rand_chacha`. Without it the crate has no random-number
+//!   dependency; regular sampling and everything else stay.
 #![deny(missing_docs)]
 
 mod blend;
@@ -125,8 +130,7 @@ pub use error::BlendError;
 pub use evaluator::{Method, PointEvaluation, PointFrame, SurfaceEvaluator};
 pub use frame::{MetricTensor, PointGeometry, TriangleFrame};
 pub use linear::{LinearPoint, VertexEstimate, piecewise_linear_gradient};
-pub use sampling::{
-    PoissonOptions, PoissonSamples, PoissonTarget, Reconstruction, poisson_disk_samples,
-    reconstruct_mesh, regular_samples,
-};
+#[cfg(feature = "rand")]
+pub use sampling::{PoissonOptions, PoissonSamples, PoissonTarget, poisson_disk_samples};
+pub use sampling::{Reconstruction, reconstruct_mesh, regular_samples};
 pub use sparse::{SparseEvaluation, SparseFieldValues};
