@@ -158,7 +158,74 @@ fn poisson_samples_respect_the_radius<T: Real>() {
     ));
 }
 
+/// Every pair of `points` at least `radius` apart, up to the rounding of recomputed positions.
+fn assert_min_distance<T: Real>(mesh: &dg_mesh::TriMesh<T>, s: &mesh_blend::PoissonSamples<T>) {
+    let x: Vec<_> = s.points.iter().map(|p| v64(&p.position(mesh))).collect();
+    let rounding = 64.0 * to_f64(dg_core::epsilon::<T>()) * s.radius;
+    for i in 0..x.len() {
+        for j in 0..i {
+            assert!(
+                (x[i] - x[j]).norm() >= s.radius - rounding,
+                "points {i} and {j} too close"
+            );
+        }
+    }
+}
+
+fn poisson_samples_on_a_torus_respect_the_radius<T: Real>() {
+    // Many samples on a surface that curves in every direction: every configuration of the
+    // cells and bricks around a dart occurs.
+    let mesh = generators::torus::<T>(lit(1.0), lit(0.4), 48, 24).unwrap();
+    let opts = PoissonOptions {
+        target: PoissonTarget::Count(4000),
+        seed: 5,
+        ..Default::default()
+    };
+    let s = poisson_disk_samples(&mesh, &opts).unwrap();
+    assert_eq!(s.points.len(), 4000);
+    assert_eq!(s, poisson_disk_samples(&mesh, &opts).unwrap());
+    assert_min_distance(&mesh, &s);
+}
+
+#[test]
+fn poisson_bricks_that_share_a_key_only_add_candidates() {
+    // Two triangles 2²³ radii apart: the spatial hash packs brick coordinates modulo 2²¹, so
+    // their bricks share keys. Both must still be sampled to saturation and at the radius.
+    let far = f64::from(1u32 << 23);
+    let p = [
+        [0.0, 0.0, 0.0],
+        [40.0, 0.0, 0.0],
+        [0.0, 40.0, 0.0],
+        [far, 0.0, 0.0],
+        [far + 40.0, 0.0, 0.0],
+        [far, 40.0, 0.0],
+    ];
+    let mesh = dg_mesh::TriMesh::<f64>::try_from_arrays(&p, &[[0u32, 1, 2], [3, 4, 5]]).unwrap();
+    let r = 1.0;
+    let s = poisson_disk_samples(
+        &mesh,
+        &PoissonOptions {
+            target: PoissonTarget::Radius(r),
+            seed: 2,
+            max_failures: 5000,
+        },
+    )
+    .unwrap();
+    assert_min_distance(&mesh, &s);
+    // Saturation: the disks of radius r around the samples cover each triangle, so each
+    // holds at least (area / π r²) of them up to the boundary; ask for half of that.
+    let area = 800.0;
+    for f in [0, 1] {
+        let n = s.points.iter().filter(|p| p.face.0 == f).count();
+        assert!(
+            n as f64 >= 0.5 * area / (std::f64::consts::PI * r * r),
+            "face {f}: {n} samples"
+        );
+    }
+}
+
 real_tests!(
+    poisson_samples_on_a_torus_respect_the_radius,
     regular_sampling_covers_every_face,
     reconstruction_is_a_welded_closed_mesh,
     flat_reconstruction_is_the_regular_tessellation,

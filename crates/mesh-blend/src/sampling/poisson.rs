@@ -115,18 +115,14 @@ pub fn poisson_disk_samples<T: Real>(
     };
     let mut rng = ChaCha8Rng::seed_from_u64(options.seed);
     let mut points: Vec<SurfacePoint<T>> = Vec::new();
-    let mut positions: Vec<[f64; 3]> = Vec::new();
     let origin = {
         let (lo, _) = mesh.bounding_box();
         [to_f64(lo.x), to_f64(lo.y), to_f64(lo.z)]
     };
-    let mut grid = CellGrid::new(count.unwrap_or(1024));
+    let mut grid = BrickGrid::new(count.unwrap_or(1024));
     'outer: loop {
         let cell = |p: &[f64; 3]| [0, 1, 2].map(|k| ((p[k] - origin[k]) / radius).floor() as i64);
-        grid.clear();
-        for (i, p) in positions.iter().enumerate() {
-            grid.insert(CellGrid::key(cell(p)), i as u32);
-        }
+        grid.rebuild(cell);
         let r2 = radius * radius;
         let mut failures = 0;
         while failures < options.max_failures {
@@ -146,28 +142,10 @@ pub fn poisson_disk_samples<T: Real>(
             let x = SurfacePoint { face, bary }.position(mesh);
             let q = [to_f64(x.x), to_f64(x.y), to_f64(x.z)];
             let c = cell(&q);
-            let mut ok = true;
-            'search: for dx in -1..=1 {
-                for dy in -1..=1 {
-                    for dz in -1..=1 {
-                        let key = CellGrid::key([c[0] + dx, c[1] + dy, c[2] + dz]);
-                        let mut i = grid.head(key);
-                        while i != NO_POINT {
-                            let p = &positions[i as usize];
-                            let d2 = (0..3).map(|k| (p[k] - q[k]).powi(2)).sum::<f64>();
-                            if d2 < r2 {
-                                ok = false;
-                                break 'search;
-                            }
-                            i = grid.next[i as usize];
-                        }
-                    }
-                }
-            }
+            let ok = !grid.any_within(c, &q, r2);
             if ok {
                 failures = 0;
-                grid.insert(CellGrid::key(c), positions.len() as u32);
-                positions.push(q);
+                grid.insert(c, q);
                 points.push(SurfacePoint { face, bary });
             } else {
                 failures += 1;
@@ -185,34 +163,60 @@ pub fn poisson_disk_samples<T: Real>(
 /// End of a cell's list of points.
 const NO_POINT: u32 = u32::MAX;
 
-/// The spatial hash of the dart throwing: an open-addressing table from cell keys to the head
-/// of a per-cell linked list of points (`next`), no allocation per cell. A key packs the cell
-/// coordinates modulo 2²¹; cells that share a key only add candidates, every candidate's
-/// distance is still checked, so the packing never changes a result. Inserting and looking up a
-/// cell are O(1) expected, so sampling is linear in the number of darts.
-struct CellGrid {
+/// An accepted point and the next point of its cell's list (one cache line holds both).
+#[derive(Clone, Copy)]
+#[repr(align(32))]
+struct GridPoint {
+    position: [f64; 3],
+    next: u32,
+}
+
+/// The heads of the point lists of the 2 × 2 × 2 cells of one brick, cell `(x, y, z) & 1` at
+/// index `x + 2y + 4z` (32 bytes, aligned: one cache line).
+#[derive(Clone, Copy)]
+#[repr(align(32))]
+struct Brick([u32; 8]);
+
+/// The spatial hash of the dart throwing. Cells have the side of the radius, so the points
+/// closer than the radius to a dart lie in the 3 × 3 × 3 cells around the dart's cell; cells are
+/// grouped in bricks of 2 × 2 × 2, and an open-addressing table maps a brick key to the heads
+/// of its cells' point lists. The 27 cells around a dart lie in exactly 8 bricks (two per
+/// axis), and the dart's own brick holds 8 of them, its own cell included: a dart costs at
+/// most 8 table look-ups, and a rejected one usually only the first (its own cell is searched
+/// first). A key packs the brick coordinates modulo 2²¹; bricks that share a key only add
+/// candidates, every candidate's distance is still checked, so the packing never changes a
+/// result. Look-ups and insertions are O(1) expected, so sampling is linear in the number of
+/// darts; the result does not depend on the order of the search.
+struct BrickGrid {
     keys: Vec<u64>,
-    heads: Vec<u32>,
-    next: Vec<u32>,
+    bricks: Vec<Brick>,
+    points: Vec<GridPoint>,
     used: usize,
 }
 
-impl CellGrid {
+impl BrickGrid {
     const EMPTY: u64 = u64::MAX;
 
     fn new(expected: usize) -> Self {
-        let slots = (2 * expected.max(16)).next_power_of_two();
-        CellGrid {
+        let slots = expected.max(16).next_power_of_two();
+        BrickGrid {
             keys: vec![Self::EMPTY; slots],
-            heads: vec![NO_POINT; slots],
-            next: Vec::with_capacity(expected),
+            bricks: vec![Brick([NO_POINT; 8]); slots],
+            points: Vec::with_capacity(expected),
             used: 0,
         }
     }
 
-    fn key(c: [i64; 3]) -> u64 {
+    /// The key of the brick of cell `c` and the index of the cell in it.
+    fn brick_of(c: [i64; 3]) -> (u64, usize) {
+        let b = c.map(|x| x >> 1);
+        let index = (c[0] & 1) | ((c[1] & 1) << 1) | ((c[2] & 1) << 2);
+        (Self::key(b), index as usize)
+    }
+
+    fn key(b: [i64; 3]) -> u64 {
         const MASK: i64 = (1 << 21) - 1;
-        ((c[0] & MASK) as u64) | (((c[1] & MASK) as u64) << 21) | (((c[2] & MASK) as u64) << 42)
+        ((b[0] & MASK) as u64) | (((b[1] & MASK) as u64) << 21) | (((b[2] & MASK) as u64) << 42)
     }
 
     fn slot(&self, key: u64) -> usize {
@@ -224,27 +228,107 @@ impl CellGrid {
         h as usize & (self.keys.len() - 1)
     }
 
-    fn clear(&mut self) {
-        self.keys.fill(Self::EMPTY);
-        self.heads.fill(NO_POINT);
-        self.next.clear();
-        self.used = 0;
-    }
-
-    fn head(&self, key: u64) -> u32 {
+    /// The brick with this key, if it holds points.
+    fn find(&self, key: u64) -> Option<&Brick> {
         let mask = self.keys.len() - 1;
         let mut s = self.slot(key);
         loop {
             match self.keys[s] {
-                k if k == key => return self.heads[s],
-                Self::EMPTY => return NO_POINT,
+                k if k == key => return Some(&self.bricks[s]),
+                Self::EMPTY => return None,
                 _ => s = (s + 1) & mask,
             }
         }
     }
 
-    /// Adds point `i` (the next point: `i == next.len()`) to its cell.
-    fn insert(&mut self, key: u64, i: u32) {
+    /// Whether a point of cell list `head` lies closer than `sqrt(r2)` to `q`.
+    fn list_within(&self, mut i: u32, q: &[f64; 3], r2: f64) -> bool {
+        while i != NO_POINT {
+            let p = &self.points[i as usize];
+            let d2 = (0..3).map(|k| (p.position[k] - q[k]).powi(2)).sum::<f64>();
+            if d2 < r2 {
+                return true;
+            }
+            i = p.next;
+        }
+        false
+    }
+
+    /// Whether a point closer than `sqrt(r2)` to `q` (in cell `c`) lies in the 3 × 3 × 3 cells
+    /// around `c`: the dart's own cell first, then the rest of its brick, then the other bricks.
+    fn any_within(&self, c: [i64; 3], q: &[f64; 3], r2: f64) -> bool {
+        let own = c.map(|x| x >> 1);
+        // Per axis, the cells c - 1 ..= c + 1 lie in bricks `own - 1, own` (c even) or `own,
+        // own + 1` (c odd); `lo` is the first of the two.
+        let lo: [i64; 3] = std::array::from_fn(|k| own[k] - 1 + (c[k] & 1));
+        let (own_key, own_index) = Self::brick_of(c);
+        if let Some(brick) = self.find(own_key) {
+            if self.list_within(brick.0[own_index], q, r2) {
+                return true;
+            }
+            if self.brick_within(brick, own, c, Some(own_index), q, r2) {
+                return true;
+            }
+        }
+        for dz in 0..2 {
+            for dy in 0..2 {
+                for dx in 0..2 {
+                    let b = [lo[0] + dx, lo[1] + dy, lo[2] + dz];
+                    if b == own {
+                        continue;
+                    }
+                    if let Some(brick) = self.find(Self::key(b))
+                        && self.brick_within(brick, b, c, None, q, r2)
+                    {
+                        return true;
+                    }
+                }
+            }
+        }
+        false
+    }
+
+    /// Whether a point closer than `sqrt(r2)` to `q` lies in the cells of brick `b` that are
+    /// within one cell of `c` (except cell `skip` of the brick, already searched).
+    fn brick_within(
+        &self,
+        brick: &Brick,
+        b: [i64; 3],
+        c: [i64; 3],
+        skip: Option<usize>,
+        q: &[f64; 3],
+        r2: f64,
+    ) -> bool {
+        for index in 0..8 {
+            if Some(index) == skip || brick.0[index] == NO_POINT {
+                continue;
+            }
+            let near = (0..3).all(|k| {
+                let cell = 2 * b[k] + ((index as i64 >> k) & 1);
+                (cell - c[k]).abs() <= 1
+            });
+            if near && self.list_within(brick.0[index], q, r2) {
+                return true;
+            }
+        }
+        false
+    }
+
+    /// Adds a point at `q` to cell `c`.
+    fn insert(&mut self, c: [i64; 3], q: [f64; 3]) {
+        let i = self.points.len() as u32;
+        let (key, index) = Self::brick_of(c);
+        let s = self.slot_for_insert(key);
+        let head = &mut self.bricks[s].0[index];
+        self.points.push(GridPoint {
+            position: q,
+            next: *head,
+        });
+        *head = i;
+    }
+
+    /// The slot of brick `key`, claimed if it is new (the table grows first when needed).
+    fn slot_for_insert(&mut self, key: u64) -> usize {
         if 2 * (self.used + 1) > self.keys.len() {
             self.grow();
         }
@@ -252,34 +336,43 @@ impl CellGrid {
         let mut s = self.slot(key);
         loop {
             if self.keys[s] == key {
-                break;
+                return s;
             }
             if self.keys[s] == Self::EMPTY {
                 self.keys[s] = key;
                 self.used += 1;
-                break;
+                return s;
             }
             s = (s + 1) & mask;
         }
-        debug_assert_eq!(i as usize, self.next.len());
-        self.next.push(self.heads[s]);
-        self.heads[s] = i;
+    }
+
+    /// Re-inserts every point with new cells (after the radius changed).
+    fn rebuild(&mut self, cell: impl Fn(&[f64; 3]) -> [i64; 3]) {
+        let old = std::mem::take(&mut self.points);
+        self.keys.fill(Self::EMPTY);
+        self.bricks.fill(Brick([NO_POINT; 8]));
+        self.used = 0;
+        self.points = Vec::with_capacity(old.capacity());
+        for p in old {
+            self.insert(cell(&p.position), p.position);
+        }
     }
 
     fn grow(&mut self) {
         let keys = std::mem::take(&mut self.keys);
-        let heads = std::mem::take(&mut self.heads);
+        let bricks = std::mem::take(&mut self.bricks);
         self.keys = vec![Self::EMPTY; 2 * keys.len()];
-        self.heads = vec![NO_POINT; 2 * heads.len()];
+        self.bricks = vec![Brick([NO_POINT; 8]); 2 * bricks.len()];
         let mask = self.keys.len() - 1;
-        for (k, h) in keys.into_iter().zip(heads) {
+        for (k, b) in keys.into_iter().zip(bricks) {
             if k != Self::EMPTY {
                 let mut s = self.slot(k);
                 while self.keys[s] != Self::EMPTY {
                     s = (s + 1) & mask;
                 }
                 self.keys[s] = k;
-                self.heads[s] = h;
+                self.bricks[s] = b;
             }
         }
     }
