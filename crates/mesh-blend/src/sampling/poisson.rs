@@ -51,8 +51,10 @@ pub struct PoissonSamples<T: Real> {
 
 /// Poisson disk sampling (PS) by dart throwing: faces chosen with probability proportional to
 /// area, uniform points inside them, rejection of any dart closer than the radius to an accepted
-/// point (3D distance, spatial hash with cells of the radius: an open-addressing table with
-/// per-cell point lists, O(1) per dart, so the cost is linear in the number of darts).
+/// point (3D distance; spatial hash with cells of the radius grouped in bricks of 2 × 2 × 2
+/// cells: an open-addressing table of bricks with per-cell point lists, at most 8 look-ups per
+/// dart, O(1) expected, so the cost is linear in the number of darts; see `docs/PERFORMANCE.md`
+/// for what memory traffic still costs beyond the cache).
 /// Deterministic for a given seed.
 ///
 /// # Errors
