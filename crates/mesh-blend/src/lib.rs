@@ -110,7 +110,7 @@
 //! `docs/PERFORMANCE.md` for the time per point with the degree-4 stencil.
 //!
 //! ## Features
-//! - `rand` (default): Poisson disk sampling ([`poisson_disk_samples`] and its options), seeded
+//! - `rand` (default): Poisson disk sampling (`poisson_disk_samples` and its options), seeded
 //!   dart throwing with `rand`/`rand_chacha`. Without it the crate has no random-number
 //!   dependency; regular sampling and everything else stay.
 #![deny(missing_docs)]

@@ -1,5 +1,5 @@
 //! Sampling the mesh (paper §5): regular sampling of every triangle (RS), Poisson disk sampling
-//! over the surface (PS, in [`poisson`], behind the default `rand` feature), and the
+//! over the surface (PS, in `sampling/poisson.rs`, behind the default `rand` feature), and the
 //! reconstructed fine mesh of Fig. 2.
 
 use std::collections::HashMap;
