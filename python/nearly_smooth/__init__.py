@@ -7,7 +7,7 @@ Rust crates of nearly-smooth (the same code as the ``dg`` command).
 >>> import nearly_smooth as ns
 >>> V, F = ns.read_mesh("mesh.obj")          # doctest: +SKIP
 >>> c = ns.curvature(V, F)                   # doctest: +SKIP
->>> c["K"], c["H"]                           # doctest: +SKIP
+>>> c["K"], c["H"], c.failed                 # doctest: +SKIP
 """
 
 from ._nearly_smooth import (
@@ -20,11 +20,14 @@ from ._nearly_smooth import (
     geodesic,
     read_mesh,
 )
+from ._results import Curvatures, FieldEvaluation
 
 __all__ = [
+    "Curvatures",
     "DEFAULT_FIT",
     "FIT_PRESETS",
     "Field",
+    "FieldEvaluation",
     "Surface",
     "__version__",
     "curvature",

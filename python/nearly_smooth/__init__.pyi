@@ -7,6 +7,9 @@ import numpy as np
 import numpy.typing as npt
 import scipy.sparse
 
+from ._results import Curvatures as Curvatures
+from ._results import FieldEvaluation as FieldEvaluation
+
 __version__: str
 #: The fit presets, as the ``dg`` command names them.
 FIT_PRESETS: Tuple[str, ...]
@@ -21,8 +24,9 @@ def read_mesh(path: "str | os.PathLike[str]") -> Tuple[FloatArray, IntArray]:
 
 def curvature(
     V: npt.ArrayLike, F: npt.ArrayLike, *, fit: Optional[str] = None
-) -> Dict[str, FloatArray]:
-    """Curvature at every vertex: "K", "H", "k1", "k2" (n,); "normal", "d1", "d2" (n, 3)."""
+) -> Curvatures:
+    """Curvature at every vertex: "K", "H", "k1", "k2" (n,); "normal", "d1", "d2" (n, 3);
+    ``failed``: the NaN rows."""
 
 def geodesic(
     V: npt.ArrayLike,
@@ -38,9 +42,13 @@ class Field:
     @property
     def values(self) -> FloatArray:
         """The vertex values (n,)."""
-    def evaluate(self, faces: npt.ArrayLike, bary: npt.ArrayLike) -> Dict[str, FloatArray]:
-        """"f", "gradient" (k, 3), "hessian" (k, 3, 3), "hess_min", "hess_max", "laplacian"."""
-    def at_vertices(self) -> Dict[str, FloatArray]:
+    @property
+    def disagreeing_vertices(self) -> IntArray:
+        """Input vertices welded to others with another value (the field takes the mean)."""
+    def evaluate(self, faces: npt.ArrayLike, bary: npt.ArrayLike) -> FieldEvaluation:
+        """"f", "gradient" (k, 3), "hessian" (k, 3, 3), "hess_min", "hess_max", "laplacian";
+        ``failed``: the NaN rows."""
+    def at_vertices(self) -> FieldEvaluation:
         """The same keys at every vertex."""
 
 class Surface:
@@ -65,9 +73,9 @@ class Surface:
     def repair_maps(self) -> Dict[str, npt.NDArray[Any]]: ...
     @property
     def fit(self) -> Optional[str]: ...
-    def vertex_curvature(self) -> Dict[str, FloatArray]:
+    def vertex_curvature(self) -> Curvatures:
         """As nearly_smooth.curvature."""
-    def curvature_at(self, faces: npt.ArrayLike, bary: npt.ArrayLike) -> Dict[str, FloatArray]:
+    def curvature_at(self, faces: npt.ArrayLike, bary: npt.ArrayLike) -> Curvatures:
         """The keys of curvature plus "position" (k, 3), at points."""
     def field(self, values: npt.ArrayLike) -> Field:
         """The field of these vertex values (n,)."""
@@ -86,6 +94,7 @@ class Surface:
     def fitting_matrix(self) -> scipy.sparse.csr_matrix:
         """(c·n, n): vertex values to the c coefficients per vertex."""
     def gradient_matrix(self) -> scipy.sparse.csr_matrix:
-        """(3n, n): world-space gradient at the vertices."""
+        """(3n, n): world-space gradient at the vertices. The returned matrix has the attribute
+        ``undefined`` (IntArray): the vertices whose rows are zero (the gradient is undefined)."""
     def laplacian_matrix(self) -> scipy.sparse.csr_matrix:
-        """(n, n): Laplace–Beltrami at the vertices."""
+        """(n, n): Laplace–Beltrami at the vertices; attribute ``undefined`` as gradient_matrix."""

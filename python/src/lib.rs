@@ -8,6 +8,7 @@
 use std::borrow::Cow;
 use std::error::Error;
 
+use nearly_smooth::fit::SparseOperator;
 use nearly_smooth::fit::sprs::CsMat;
 use nearly_smooth::mesh::io::{Format, IoError, parse_mesh_bytes};
 use nearly_smooth::{
@@ -21,7 +22,8 @@ use numpy::{
 };
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyTuple};
+use pyo3::sync::GILOnceCell;
+use pyo3::types::{PyDict, PyTuple, PyType};
 
 // ---------------------------------------------------------------------------------------------
 // Errors.
@@ -350,11 +352,36 @@ fn rows_array<'py>(py: Python<'py>, rows: Vec<[f64; 3]>) -> PyResult<Bound<'py, 
         .map_err(|e| PyRuntimeError::new_err(e.to_string()))
 }
 
+/// An instance of a result class of `nearly_smooth._results` (a dict with `failed`).
+fn rows_result<'py>(
+    py: Python<'py>,
+    class: &'static GILOnceCell<Py<PyType>>,
+    name: &str,
+    arrays: Bound<'py, PyDict>,
+    failed: Vec<usize>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let failed = indices_array(py, failed)?;
+    class
+        .import(py, "nearly_smooth._results", name)?
+        .call1((arrays, failed))
+}
+
+/// Indices as an int64 array.
+fn indices_array(py: Python<'_>, indices: Vec<usize>) -> PyResult<Bound<'_, PyArray1<i64>>> {
+    let indices = indices
+        .into_iter()
+        .map(|i| i64::try_from(i).map_err(|e| PyRuntimeError::new_err(e.to_string())))
+        .collect::<PyResult<Vec<i64>>>()?;
+    Ok(indices.into_pyarray(py))
+}
+
+/// A `Curvatures` (the dict of arrays and the failed rows).
 fn curvature_dict<'py>(
     py: Python<'py>,
     c: Curvatures<f64>,
     with_position: bool,
-) -> PyResult<Bound<'py, PyDict>> {
+) -> PyResult<Bound<'py, PyAny>> {
+    static CLASS: GILOnceCell<Py<PyType>> = GILOnceCell::new();
     let d = PyDict::new(py);
     if with_position {
         d.set_item("position", rows_array(py, c.position)?)?;
@@ -366,10 +393,12 @@ fn curvature_dict<'py>(
     d.set_item("normal", rows_array(py, c.normal)?)?;
     d.set_item("d1", rows_array(py, c.d1)?)?;
     d.set_item("d2", rows_array(py, c.d2)?)?;
-    Ok(d)
+    rows_result(py, &CLASS, "Curvatures", d, c.failed)
 }
 
-fn field_dict<'py>(py: Python<'py>, e: FieldEvaluation<f64>) -> PyResult<Bound<'py, PyDict>> {
+/// A `FieldEvaluation` (the dict of arrays and the failed rows).
+fn field_dict<'py>(py: Python<'py>, e: FieldEvaluation<f64>) -> PyResult<Bound<'py, PyAny>> {
+    static CLASS: GILOnceCell<Py<PyType>> = GILOnceCell::new();
     let d = PyDict::new(py);
     let k = e.hessian.len();
     let hessian = Array3::from_shape_vec((k, 3, 3), e.hessian.into_flattened().into_flattened())
@@ -380,7 +409,16 @@ fn field_dict<'py>(py: Python<'py>, e: FieldEvaluation<f64>) -> PyResult<Bound<'
     d.set_item("hess_min", e.hess_min.into_pyarray(py))?;
     d.set_item("hess_max", e.hess_max.into_pyarray(py))?;
     d.set_item("laplacian", e.laplacian.into_pyarray(py))?;
-    Ok(d)
+    rows_result(py, &CLASS, "FieldEvaluation", d, e.failed)
+}
+
+/// A vertex operator as `csr_matrix` with the attribute `undefined`: the vertices whose rows
+/// are zero because the operator is undefined there (int64, increasing).
+fn operator_matrix<'py>(py: Python<'py>, op: SparseOperator<f64>) -> PyResult<Bound<'py, PyAny>> {
+    let undefined = op.undefined.iter().map(|v| v.index()).collect();
+    let matrix = csr_matrix(py, op.matrix)?;
+    matrix.setattr("undefined", indices_array(py, undefined)?)?;
+    Ok(matrix)
 }
 
 /// A sprs matrix as `scipy.sparse.csr_matrix`.
@@ -454,10 +492,12 @@ fn mesh_arrays<'py>(
 /// (any integer dtype, any memory layout). ``fit``: a preset name (``"jet4"``, the default of
 /// ``dg``, ``"jet3"``, ``"quadric"``, ``"paper"``; see ``FIT_PRESETS``).
 ///
-/// Returns a dict of numpy arrays, one row per input vertex: ``"K"`` (Gaussian curvature),
-/// ``"H"`` (mean curvature, positive on a sphere with outward normals), ``"k1" >= "k2"``
-/// (principal curvatures), all ``(n,)``; ``"normal"``, ``"d1"``, ``"d2"`` (unit normal and
-/// principal directions) ``(n, 3)``. Rows whose fit failed are NaN.
+/// Returns a ``Curvatures``, a dict of numpy arrays with one row per input vertex: ``"K"``
+/// (Gaussian curvature), ``"H"`` (mean curvature, positive on a sphere with outward normals),
+/// ``"k1" >= "k2"`` (principal curvatures), all ``(n,)``; ``"normal"``, ``"d1"``, ``"d2"``
+/// (unit normal and principal directions) ``(n, 3)``. Rows whose fit failed, and rows of
+/// vertices on no face, are NaN; their indices are the attribute ``failed`` (int64,
+/// increasing).
 ///
 /// Raises ``ValueError`` for invalid input (wrong shape, index out of range, NaN, no faces,
 /// non-manifold mesh, unknown preset).
@@ -469,7 +509,7 @@ fn curvature<'py>(
     V: &Bound<'py, PyAny>,
     F: &Bound<'py, PyAny>,
     fit: Option<&str>,
-) -> PyResult<Bound<'py, PyDict>> {
+) -> PyResult<Bound<'py, PyAny>> {
     let options = options(fit, "smooth")?;
     let surface = build_surface(py, V, F, &options)?;
     let c = py.allow_threads(|| surface.vertex_curvature());
@@ -609,8 +649,9 @@ impl PySurface {
         self.inner.options().fit.preset().map(|p| p.name())
     }
 
-    /// Curvature at every vertex: the same dict as ``nearly_smooth.curvature``.
-    fn vertex_curvature<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+    /// Curvature at every vertex: the same ``Curvatures`` as ``nearly_smooth.curvature`` (NaN
+    /// rows listed in ``failed``).
+    fn vertex_curvature<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let c = py.allow_threads(|| self.inner.vertex_curvature());
         curvature_dict(py, c, false)
     }
@@ -618,14 +659,15 @@ impl PySurface {
     /// Curvature of the smooth surface at points: ``faces`` ``(k,)`` integers, ``bary``
     /// ``(k, 3)`` barycentric weights (non-negative, summing to 1).
     ///
-    /// Returns the keys of ``curvature`` plus ``"position"`` ``(k, 3)``, the point on the
-    /// smooth surface. Rows whose patch is degenerate are NaN.
+    /// Returns a ``Curvatures`` with the keys of ``curvature`` plus ``"position"`` ``(k, 3)``,
+    /// the point on the smooth surface. Rows whose patch is degenerate are NaN; their indices
+    /// are ``failed``.
     fn curvature_at<'py>(
         &self,
         py: Python<'py>,
         faces: &Bound<'py, PyAny>,
         bary: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyDict>> {
+    ) -> PyResult<Bound<'py, PyAny>> {
         let points = face_points(py, faces, bary)?;
         let c = py
             .allow_threads(|| self.inner.curvature_at(&points))
@@ -696,17 +738,21 @@ impl PySurface {
     }
 
     /// The gradient operator at the vertices, ``csr_matrix`` ``(3n, n)``: rows ``3i .. 3i+3``
-    /// give the world-space gradient at vertex ``i`` (zero rows where it is undefined).
+    /// give the world-space gradient at vertex ``i``. Where the gradient is undefined (a
+    /// vertex whose fit failed or that is on no face) the rows are zero; those vertices are
+    /// the matrix's attribute ``undefined`` (int64, increasing; set on the returned object, so
+    /// a matrix derived from it, e.g. ``G.tocsc()``, does not carry it).
     fn gradient_matrix<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let m = py.allow_threads(|| self.inner.gradient_matrix());
-        csr_matrix(py, m.matrix)
+        operator_matrix(py, m)
     }
 
     /// The Laplace–Beltrami operator at the vertices, ``csr_matrix`` ``(n, n)`` (not
-    /// symmetric; zero rows where it is undefined).
+    /// symmetric). Its zero rows, where it is undefined, are the attribute ``undefined`` as
+    /// for ``gradient_matrix``.
     fn laplacian_matrix<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let m = py.allow_threads(|| self.inner.laplacian_matrix());
-        csr_matrix(py, m.matrix)
+        operator_matrix(py, m)
     }
 
     fn __repr__(&self) -> String {
@@ -735,20 +781,28 @@ impl PyField {
         PyArray1::from_slice(py, self.inner.values())
     }
 
+    /// Input vertices welded to others with a different value (the field takes the mean of
+    /// the values there), int64, by increasing vertex of the repaired mesh.
+    #[getter]
+    fn disagreeing_vertices<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<i64>>> {
+        indices_array(py, self.inner.disagreeing_vertices().to_vec())
+    }
+
     /// The value, gradient, Hessian and Laplacian at points (``faces`` ``(k,)``, ``bary``
     /// ``(k, 3)``).
     ///
-    /// Returns a dict: ``"f"`` ``(k,)``; ``"gradient"`` ``(k, 3)`` (Riemannian gradient,
-    /// world coordinates); ``"hessian"`` ``(k, 3, 3)`` (covariant Hessian as a symmetric
-    /// world-space tangent tensor); ``"hess_min"``, ``"hess_max"`` (its eigenvalues relative
-    /// to the metric) and ``"laplacian"`` (Laplace–Beltrami, ``Δ = div grad``), ``(k,)``.
-    /// Rows that cannot be evaluated are NaN.
+    /// Returns a ``FieldEvaluation``, a dict: ``"f"`` ``(k,)``; ``"gradient"`` ``(k, 3)``
+    /// (Riemannian gradient, world coordinates); ``"hessian"`` ``(k, 3, 3)`` (covariant
+    /// Hessian as a symmetric world-space tangent tensor); ``"hess_min"``, ``"hess_max"`` (its
+    /// eigenvalues relative to the metric) and ``"laplacian"`` (Laplace–Beltrami,
+    /// ``Δ = div grad``), ``(k,)``. Rows that cannot be evaluated (a degenerate patch, a
+    /// non-finite value in the stencil) are NaN; their indices are the attribute ``failed``.
     fn evaluate<'py>(
         &self,
         py: Python<'py>,
         faces: &Bound<'py, PyAny>,
         bary: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyDict>> {
+    ) -> PyResult<Bound<'py, PyAny>> {
         let points = face_points(py, faces, bary)?;
         let surface = &self.surface.get().inner;
         let e = py
@@ -757,8 +811,9 @@ impl PyField {
         field_dict(py, e)
     }
 
-    /// The same quantities at every vertex, from the fitted polynomials ``(n, …)``.
-    fn at_vertices<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+    /// The same quantities at every vertex, from the fitted polynomials ``(n, …)``, as a
+    /// ``FieldEvaluation`` (``failed``: vertices without a value, e.g. on no face).
+    fn at_vertices<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let surface = &self.surface.get().inner;
         let e = py
             .allow_threads(|| surface.field_at_vertices(&self.inner))
