@@ -5,6 +5,13 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
+# The Python crate is its own cargo workspace, so the root's fmt and clippy steps do not see
+# it: formatting and lints of python/src here (checked before the slow build; clippy's
+# metadata build shares target/python with the extension's build).
+cargo fmt --manifest-path python/Cargo.toml --check
+CARGO_TARGET_DIR="$PWD/target/python" CARGO_INCREMENTAL=0 \
+    cargo clippy --manifest-path python/Cargo.toml --all-targets -- -D warnings
+
 python="${PYTHON:-python3}"
 venv="$PWD/target/ci-venv"
 rm -rf "$venv"
