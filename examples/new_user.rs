@@ -14,14 +14,14 @@ fn run<T: Real>() -> Result<(), Box<dyn std::error::Error>> {
         .collect();
 
     let surface = Surface::from_arrays(&positions, &faces, &SurfaceOptions::default())?;
-    let at_vertices = surface.vertex_curvature();
+    let at_vertices = surface.vertex_curvature()?;
     let points = [FacePoint::new(148, [0.2, 0.3, 0.5].map(lit::<T>))];
     let at_points = surface.curvature_at(&points)?;
     let x: Vec<T> = positions.iter().map(|p| p[0]).collect();
     let dx = surface.evaluate_field(&surface.field(&x)?, &points)?;
     let distance = surface.geodesic_field(&[Source::Vertex(0)])?;
     let g = surface.evaluate_field(&distance, &points)?.gradient[0];
-    let lx = surface.laplacian_matrix().apply(&x)?;
+    let lx = surface.laplacian_matrix()?.apply(&x)?;
     println!(
         "{}: K(v0) = {:.4}, H(p) = {:.4}, Δx(p) = {:.4} vs −2x = {:.4}, |∇d(p)| = {:.4}, \
          (Lx)(v0) = {:.4} vs {:.4}, {} failed vertices",

@@ -121,8 +121,11 @@ impl<T: Real> Curvatures<T> {
 
 impl<T: Real> Surface<T> {
     /// Curvature of the fitted patch at every input vertex.
-    pub fn vertex_curvature(&self) -> Curvatures<T> {
-        let c = self.fit().vertex_curvatures();
+    ///
+    /// # Errors
+    /// As [`Surface::fit`] (the fit is computed on first use).
+    pub fn vertex_curvature(&self) -> Result<Curvatures<T>, SurfaceError> {
+        let c = self.fit()?.vertex_curvatures();
         let positions = self.mesh().positions();
         let rows: Vec<Option<Row<T>>> = (0..c.gaussian.len())
             .map(|i| {
@@ -138,14 +141,16 @@ impl<T: Real> Surface<T> {
                 })
             })
             .collect();
-        Curvatures::from_rows(self.input().rows_to_input(rows, None).into_iter())
+        Ok(Curvatures::from_rows(
+            self.input().rows_to_input(rows, None).into_iter(),
+        ))
     }
 
     /// Curvature of the blended surface at each point.
     ///
     /// # Errors
     /// [`SurfaceError::FaceOutOfRange`] for a point outside the input's faces;
-    /// [`SurfaceError::Mesh`] for weights that are not barycentric.
+    /// [`SurfaceError::Mesh`] for weights that are not barycentric; as [`Surface::fit`].
     pub fn curvature_at(&self, points: &[FacePoint<T>]) -> Result<Curvatures<T>, SurfaceError> {
         let points = self.mesh_points(points)?;
         let geometry = self

@@ -11,7 +11,8 @@ use crate::surface::Surface;
 impl<T: Real> Surface<T> {
     /// Exact polyhedral geodesic distance from the nearest source to every input vertex
     /// (`+∞` where no source is reachable, e.g. on another connected component; NaN for an
-    /// input vertex that is on no face).
+    /// input vertex that is on no face). Computed on the mesh alone: it never fits the surface,
+    /// and works on a surface whose fit fails.
     ///
     /// # Errors
     /// [`SurfaceError::VertexOutOfRange`] / [`SurfaceError::FaceOutOfRange`] /
@@ -38,7 +39,8 @@ impl<T: Real> Surface<T> {
     /// value `+∞`, so points whose stencils see them evaluate to NaN rows.
     ///
     /// # Errors
-    /// As [`Surface::geodesic_distances`].
+    /// As [`Surface::geodesic_distances`], then as [`Surface::field`] (the field needs the
+    /// fit, the distances do not).
     pub fn geodesic_field(&self, sources: &[Source<T>]) -> Result<Field<T>, SurfaceError> {
         let distances = self.geodesic_distances(sources)?;
         self.field(&distances)

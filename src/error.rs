@@ -19,10 +19,12 @@ pub enum SurfaceError {
     /// The input does not describe a valid triangle mesh.
     #[error(transparent)]
     Mesh(#[from] dg_mesh::MeshError),
-    /// The vertex fits could not be computed (e.g. invalid fit options).
+    /// The vertex fits could not be computed (e.g. invalid fit options); returned by every
+    /// call that needs the fit, which is computed on first use.
     #[error(transparent)]
     Fit(#[from] mesh_fit::FitError),
-    /// The blended evaluation could not be set up.
+    /// The blended evaluation could not be set up (also: the corner table of the fit could not
+    /// be built, returned like [`SurfaceError::Fit`]).
     #[error(transparent)]
     Blend(#[from] mesh_blend::BlendError),
     /// The geodesic distances could not be computed.

@@ -111,14 +111,15 @@ impl<T: Real> Surface<T> {
     /// they make the points whose stencils see them fail, nothing else).
     ///
     /// # Errors
-    /// [`SurfaceError::LengthMismatch`] unless there is one value per input vertex.
+    /// [`SurfaceError::LengthMismatch`] unless there is one value per input vertex; as
+    /// [`Surface::fit`] (the fit is computed on first use).
     pub fn field(&self, values: &[T]) -> Result<Field<T>, SurfaceError> {
         let (on_mesh, disagreeing) = self.input().values_to_mesh(values, "field values")?;
         Ok(Field {
             surface: self.id(),
             values: values.to_vec(),
             disagreeing,
-            patches: self.fit().fit_field(&on_mesh)?,
+            patches: self.fit()?.fit_field(&on_mesh)?,
         })
     }
 
@@ -152,14 +153,14 @@ impl<T: Real> Surface<T> {
     /// The field's operators at every input vertex, from its fitted polynomials.
     ///
     /// # Errors
-    /// [`SurfaceError::ForeignField`] for a field of another surface.
+    /// [`SurfaceError::ForeignField`] for a field of another surface; as [`Surface::fit`].
     pub fn field_at_vertices(&self, field: &Field<T>) -> Result<FieldEvaluation<T>, SurfaceError> {
         if field.surface != self.id() {
             return Err(SurfaceError::ForeignField);
         }
         let (on_mesh, _) = self.input().values_to_mesh(&field.values, "field values")?;
         let rows: Vec<Option<FieldOperators<T>>> = self
-            .fit()
+            .fit()?
             .vertex_field_operators(&on_mesh)?
             .into_iter()
             .map(Result::ok)

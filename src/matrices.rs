@@ -6,25 +6,37 @@ use dg_core::Real;
 use mesh_fit::SparseOperator;
 use mesh_fit::sprs::CsMat;
 
+use crate::error::SurfaceError;
 use crate::surface::Surface;
 
 impl<T: Real> Surface<T> {
     /// The `k·n × n` fitting matrix: rows `k·i .. k·(i+1)` map vertex values to the `k`
     /// coefficients of the fitted field at vertex `i` (`k` = [`mesh_fit::MeshFit::n_coefficients`]).
-    pub fn fitting_matrix(&self) -> CsMat<T> {
-        let k = self.fit().n_coefficients();
-        self.input().matrix_to_input(self.fit().fitting_matrix(), k)
+    ///
+    /// # Errors
+    /// As [`Surface::fit`] (the fit is computed on first use).
+    pub fn fitting_matrix(&self) -> Result<CsMat<T>, SurfaceError> {
+        let fit = self.fit()?;
+        Ok(self
+            .input()
+            .matrix_to_input(fit.fitting_matrix(), fit.n_coefficients()))
     }
 
     /// The `3n × n` gradient operator at the vertices (rows `3i .. 3i+3`: the world-space
     /// gradient at vertex `i`).
-    pub fn gradient_matrix(&self) -> SparseOperator<T> {
-        self.operator_to_input(self.fit().gradient_matrix(), 3)
+    ///
+    /// # Errors
+    /// As [`Surface::fit`].
+    pub fn gradient_matrix(&self) -> Result<SparseOperator<T>, SurfaceError> {
+        Ok(self.operator_to_input(self.fit()?.gradient_matrix(), 3))
     }
 
     /// The `n × n` Laplace–Beltrami operator at the vertices (not symmetric).
-    pub fn laplacian_matrix(&self) -> SparseOperator<T> {
-        self.operator_to_input(self.fit().laplacian_matrix(), 1)
+    ///
+    /// # Errors
+    /// As [`Surface::fit`].
+    pub fn laplacian_matrix(&self) -> Result<SparseOperator<T>, SurfaceError> {
+        Ok(self.operator_to_input(self.fit()?.laplacian_matrix(), 1))
     }
 
     fn operator_to_input(&self, op: SparseOperator<T>, k: usize) -> SparseOperator<T> {

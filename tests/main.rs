@@ -2,6 +2,7 @@
 
 mod distance_field;
 mod file_round_trip;
+mod lazy_fit;
 mod reconstruction;
 mod surface;
 mod surface_repair;

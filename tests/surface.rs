@@ -25,7 +25,7 @@ fn sphere_curvature<T: Real>(tolerance: f64) {
     let r = 2.0;
     let (positions, faces) = arrays(&generators::icosphere::<T>(4, lit(r)).unwrap());
     let surface = Surface::from_arrays(&positions, &faces, &SurfaceOptions::default()).unwrap();
-    let at_vertices = surface.vertex_curvature();
+    let at_vertices = surface.vertex_curvature().unwrap();
     let at_points = surface.curvature_at(&points(faces.len(), 7)).unwrap();
     for c in [&at_vertices, &at_points] {
         assert!(c.failed.is_empty());
@@ -82,7 +82,12 @@ fn flat_exactness<T: Real>(preset: FitPreset, degree: u32, tolerance: f64) {
     // Faces whose three corners got the full jet (corners of the grid have too few stencil
     // points and fall back to degree 2, as documented).
     let full = |v: u32| {
-        let r = surface.fit().report(dg_mesh::VertexId(v)).as_ref().unwrap();
+        let r = surface
+            .fit()
+            .unwrap()
+            .report(dg_mesh::VertexId(v))
+            .as_ref()
+            .unwrap();
         r.fallback.is_none() && r.is_full_rank()
     };
     let exact_faces: Vec<usize> = (0..faces.len())
@@ -167,8 +172,8 @@ fn matrices_agree_with_vertex_operators() {
     let at_vertices = surface
         .field_at_vertices(&surface.field(&z).unwrap())
         .unwrap();
-    let lap = surface.laplacian_matrix().apply(&z).unwrap();
-    let grad = surface.gradient_matrix().apply(&z).unwrap();
+    let lap = surface.laplacian_matrix().unwrap().apply(&z).unwrap();
+    let grad = surface.gradient_matrix().unwrap().apply(&z).unwrap();
     for i in 0..z.len() {
         let scale = 1.0 + at_vertices.laplacian[i].abs();
         assert!((lap[i] - at_vertices.laplacian[i]).abs() < 1e-10 * scale);
@@ -176,8 +181,8 @@ fn matrices_agree_with_vertex_operators() {
             assert!((grad[3 * i + k] - at_vertices.gradient[i][k]).abs() < 1e-10 * scale);
         }
     }
-    let m = surface.fitting_matrix();
-    let k = surface.fit().n_coefficients();
+    let m = surface.fitting_matrix().unwrap();
+    let k = surface.fit().unwrap().n_coefficients();
     assert_eq!(m.shape(), (k * z.len(), z.len()));
 }
 
@@ -191,7 +196,7 @@ fn parallel_and_sequential_agree_bit_for_bit() {
         let pts = points(mesh.n_faces(), 1);
         let field = surface.field(&x).unwrap();
         (
-            surface.vertex_curvature(),
+            surface.vertex_curvature().unwrap(),
             surface.curvature_at(&pts).unwrap(),
             surface.evaluate_field(&field, &pts).unwrap(),
         )

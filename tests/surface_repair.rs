@@ -32,7 +32,7 @@ fn a_welded_soup_is_the_sphere_one_row_per_input_vertex() {
         positions.len()
     );
     assert_eq!(surface.mesh().topology().euler_characteristic(), 2);
-    let c = surface.vertex_curvature();
+    let c = surface.vertex_curvature().unwrap();
     assert_eq!(c.len(), positions.len());
     assert!(c.failed.is_empty());
     assert!(c.gaussian.iter().all(|k| (k - 1.0).abs() < 0.01));
@@ -59,7 +59,7 @@ fn a_welded_soup_is_the_sphere_one_row_per_input_vertex() {
     let per_vertex = surface
         .field_at_vertices(&surface.field(&x).unwrap())
         .unwrap();
-    let lap = surface.laplacian_matrix();
+    let lap = surface.laplacian_matrix().unwrap();
     assert_eq!(lap.matrix.shape(), (positions.len(), positions.len()));
     let lx = lap.apply(&x).unwrap();
     for i in 0..positions.len() {
@@ -125,7 +125,7 @@ fn unreferenced_vertices_get_nan_rows_and_refuse_to_be_sources() {
     let lonely = positions.len() - 1;
     let faces = mesh.faces().to_vec();
     let surface = Surface::from_arrays(&positions, &faces, &SurfaceOptions::default()).unwrap();
-    let c = surface.vertex_curvature();
+    let c = surface.vertex_curvature().unwrap();
     assert_eq!(c.len(), positions.len());
     assert_eq!(c.failed, vec![lonely]);
     assert!(c.gaussian[lonely].is_nan());
@@ -135,7 +135,7 @@ fn unreferenced_vertices_get_nan_rows_and_refuse_to_be_sources() {
         surface.geodesic_distances(&[Source::Vertex(lonely)]),
         Err(SurfaceError::VertexNotOnSurface { .. })
     ));
-    let lap = surface.laplacian_matrix();
+    let lap = surface.laplacian_matrix().unwrap();
     assert_eq!(lap.undefined.len(), 1);
     assert_eq!(lap.undefined[0].index(), lonely);
 }
@@ -164,12 +164,17 @@ fn the_public_models_open_and_answer_per_input_vertex() {
         let soup = dg_mesh::io::read_polygon_soup::<f64>(&path).unwrap().soup;
         let surface = Surface::<f64>::open(&path, &SurfaceOptions::default())
             .unwrap_or_else(|e| panic!("{name}: {e}"));
-        let c = surface.vertex_curvature();
+        let c = surface.vertex_curvature().unwrap();
         assert_eq!(c.len(), soup.n_vertices(), "{name}");
         let maps = surface.repair_maps().unwrap();
         for (i, k) in c.gaussian.iter().enumerate() {
             let on_face = maps.mesh_vertex(i).is_some();
-            let fitted = on_face && surface.fit().report(maps.mesh_vertex(i).unwrap()).is_ok();
+            let fitted = on_face
+                && surface
+                    .fit()
+                    .unwrap()
+                    .report(maps.mesh_vertex(i).unwrap())
+                    .is_ok();
             assert_eq!(k.is_finite(), fitted, "{name}: vertex {i}");
         }
         let source = (0..soup.n_vertices())

@@ -2,8 +2,9 @@
 //! the file system for outputs.
 //!
 //! Every mesh is read through the repair stage (`dg_mesh::repair`, options from `--strict`,
-//! `--weld TOL`, `--no-weld`) and fitted by [`nearly_smooth::Surface`], whose answers are in
-//! the input's indexing. Every output file is written atomically (a temporary file beside the
+//! `--weld TOL`, `--no-weld`) into a [`nearly_smooth::Surface`], whose answers are in the
+//! input's indexing; the commands that need the vertex fits compute them with [`open_fitted`]
+//! (`dg geodesic` never fits). Every output file is written atomically (a temporary file beside the
 //! target, renamed over it), and an output that is the same file as an input is refused before
 //! any work.
 
@@ -18,7 +19,7 @@ use dg_cli::output::{OutputKind, write_csv};
 use dg_core::Vector3;
 use dg_mesh::io::{is_same_file, read_polygon_soup, write_atomically};
 use dg_mesh::repair::{RepairMaps, RepairOptions, RepairReport};
-use mesh_fit::FitPreset;
+use mesh_fit::{FitPreset, MeshFit};
 use nearly_smooth::{Surface, SurfaceOptions};
 
 use super::Globals;
@@ -63,12 +64,12 @@ pub fn repair_notes(report: Option<&RepairReport>, file: &str, globals: Globals)
     }
 }
 
-/// Reads `path`, repairs it (notes on stderr) and fits it with `preset`; the surface answers in
-/// the file's own indexing.
+/// Reads `path` and repairs it (notes on stderr) into a surface to be fitted with `preset` on
+/// first use (see [`fit`]); the surface answers in the file's own indexing.
 ///
 /// # Errors
-/// The file cannot be read or parsed, needs repair under `--strict`, cannot be repaired, or
-/// cannot be fitted (errors name the file).
+/// The file cannot be read or parsed, needs repair under `--strict`, or cannot be repaired
+/// (errors name the file).
 pub fn open(
     path: &Path,
     preset: FitPreset,
@@ -84,18 +85,50 @@ pub fn open(
         .with_repair(repair_options())
         .with_preset(preset)
         .with_method(method.into());
-    let surface = Progress::spin(globals, "repairing and fitting", || {
+    let surface = Progress::spin(globals, "repairing", || {
         Surface::from_soup(loaded.soup, &options)
     })
     .with_context(|| file.clone())?;
     repair_notes(surface.repair_report(), &file, globals);
-    fit_note(&surface, globals);
     Ok((surface, input))
 }
 
+/// [`open`], then the vertex fits of the surface ([`fit`]).
+///
+/// # Errors
+/// As [`open`] and [`fit`].
+pub fn open_fitted(
+    path: &Path,
+    preset: FitPreset,
+    method: Method,
+    globals: Globals,
+) -> Result<(Surface<f64>, Input)> {
+    let (surface, input) = open(path, preset, method, globals)?;
+    fit(&surface, &path.display().to_string(), globals)?;
+    Ok((surface, input))
+}
+
+/// The surface's vertex fits, computed here if they are not yet (with a progress spinner and
+/// a note when some vertices could not be fitted).
+///
+/// # Errors
+/// The surface cannot be fitted (errors name `file`).
+pub fn fit<'s>(
+    surface: &'s Surface<f64>,
+    file: &str,
+    globals: Globals,
+) -> Result<&'s MeshFit<f64>> {
+    let first = !surface.is_fitted();
+    let fit = Progress::spin(globals, "fitting vertex patches", || surface.fit())
+        .with_context(|| file.to_string())?;
+    if first {
+        fit_note(fit, globals);
+    }
+    Ok(fit)
+}
+
 /// A note when some vertices could not be fitted.
-fn fit_note(surface: &Surface<f64>, globals: Globals) {
-    let fit = surface.fit();
+fn fit_note(fit: &MeshFit<f64>, globals: Globals) {
     let failed = fit.failed_vertices();
     if failed.is_empty() || globals.quiet {
         return;

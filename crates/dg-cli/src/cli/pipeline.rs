@@ -92,14 +92,18 @@ impl<'m> Fitted<'m> {
         })
     }
 
-    /// The evaluators over a surface's own fit and corner table (borrowed: nothing is fitted,
-    /// copied or built again).
-    pub fn from_surface(surface: &'m Surface<f64>) -> Self {
-        Self {
+    /// The evaluators over a surface's own fit and corner table (borrowed: nothing is copied
+    /// or built again; fitted here if the surface is not yet, see
+    /// [`mesh_io::open_fitted`](super::mesh_io::open_fitted)).
+    ///
+    /// # Errors
+    /// The surface cannot be fitted.
+    pub fn from_surface(surface: &'m Surface<f64>) -> Result<Self> {
+        Ok(Self {
             mesh: surface.mesh(),
-            fit: Cow::Borrowed(surface.fit()),
-            corners: Cow::Borrowed(surface.corners()),
-        }
+            fit: Cow::Borrowed(surface.fit()?),
+            corners: Cow::Borrowed(surface.corners()?),
+        })
     }
 
     /// The evaluator of `method`.
@@ -294,8 +298,12 @@ pub fn input_positions(surface: &Surface<f64>, maps: &RepairMaps) -> Vec<[f64; 3
 /// position of the vertex, the patch's normal, curvatures ([`Surface::vertex_curvature`]) and
 /// the patch's metric in the fit's domain. Welded duplicates share their vertex's row, a split
 /// vertex has the row of its primary copy, a vertex on no face a NaN row.
-pub fn vertex_curvature(surface: &Surface<f64>, maps: &RepairMaps) -> Table {
-    let c = surface.vertex_curvature();
+///
+/// # Errors
+/// The surface cannot be fitted.
+pub fn vertex_curvature(surface: &Surface<f64>, maps: &RepairMaps) -> Result<Table> {
+    let c = surface.vertex_curvature()?;
+    let fit = surface.fit()?;
     let n = c.len();
     let mut table = Table::new(CURVATURE_COLUMNS.len(), n);
     let failed: std::collections::HashSet<usize> = c.failed.iter().copied().collect();
@@ -303,7 +311,7 @@ pub fn vertex_curvature(surface: &Surface<f64>, maps: &RepairMaps) -> Table {
         let row = if failed.contains(&i) {
             Err(match maps.mesh_vertex(i) {
                 None => "the vertex is on no face".to_string(),
-                Some(v) => match surface.fit().vertex_geometry(v) {
+                Some(v) => match fit.vertex_geometry(v) {
                     Err(e) => e.to_string(),
                     Ok(_) => "no curvature".to_string(),
                 },
@@ -311,7 +319,7 @@ pub fn vertex_curvature(surface: &Surface<f64>, maps: &RepairMaps) -> Table {
         } else {
             let metric = maps
                 .mesh_vertex(i)
-                .and_then(|v| surface.fit().vertex_geometry(v).ok())
+                .and_then(|v| fit.vertex_geometry(v).ok())
                 .map_or([f64::NAN; 3], |g| {
                     let m = g.metric();
                     [m[(0, 0)], m[(0, 1)], m[(1, 1)]]
@@ -341,7 +349,7 @@ pub fn vertex_curvature(surface: &Surface<f64>, maps: &RepairMaps) -> Table {
         };
         table.push(row, || format!("vertex {i}"));
     }
-    table
+    Ok(table)
 }
 
 /// Curvature at sample points: the point on the smooth surface (or on the mesh, linear),

@@ -21,18 +21,18 @@ pub fn run(args: &CurvatureArgs, globals: Globals) -> Result<()> {
     let target = TableTarget::from_arg(args.out.as_deref(), args.at.is_none(), &inputs)?;
     let samples = pipeline::read_at(args.at.as_deref())?;
     let file = args.mesh.display().to_string();
-    let (surface, input) = mesh_io::open(&args.mesh, args.fit.preset, args.method, globals)?;
+    let (surface, input) = mesh_io::open_fitted(&args.mesh, args.fit.preset, args.method, globals)?;
     let maps = mesh_io::maps(&surface)?;
     let table = match (&samples, args.at.as_deref()) {
         (Some(samples), Some(at)) => {
             let points = pipeline::sample_points(&surface, samples, at)?;
-            let fitted = Fitted::from_surface(&surface);
+            let fitted = Fitted::from_surface(&surface)?;
             let e = fitted
                 .evaluate(args.method, &points, &[], globals)
                 .with_context(|| file.clone())?;
             pipeline::point_curvature(&e)
         }
-        _ => pipeline::vertex_curvature(&surface, maps),
+        _ => pipeline::vertex_curvature(&surface, maps)?,
     };
     table.note(globals);
     target.write(&input, maps, &CURVATURE_COLUMNS, &table.slices())

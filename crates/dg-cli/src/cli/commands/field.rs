@@ -67,7 +67,7 @@ pub fn run(args: &FieldArgs, globals: Globals) -> Result<()> {
     let target = TableTarget::from_arg(args.out.as_deref(), args.at.is_none(), &inputs)?;
     let samples = pipeline::read_at(args.at.as_deref())?;
     let file = args.mesh.display().to_string();
-    let (surface, input) = mesh_io::open(&args.mesh, args.fit.preset, args.method, globals)?;
+    let (surface, input) = mesh_io::open_fitted(&args.mesh, args.fit.preset, args.method, globals)?;
     let maps = mesh_io::maps(&surface)?;
     let values = field_values(
         &surface,

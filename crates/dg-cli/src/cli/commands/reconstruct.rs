@@ -20,7 +20,8 @@ pub const MAX_TRIANGLES: u64 = 50_000_000;
 pub fn run(args: &ReconstructArgs, globals: Globals) -> Result<()> {
     mesh_io::refuse_same(&args.out, &[args.mesh.as_path()])?;
     let file = args.mesh.display().to_string();
-    let (surface, _input) = mesh_io::open(&args.mesh, args.fit.preset, Method::Smooth, globals)?;
+    let (surface, _input) =
+        mesh_io::open_fitted(&args.mesh, args.fit.preset, Method::Smooth, globals)?;
     let mesh = surface.mesh();
     let k = u64::from(args.subdivisions);
     if k.saturating_mul(k).saturating_mul(mesh.n_faces() as u64) > MAX_TRIANGLES || k > 1024 {
@@ -28,7 +29,7 @@ pub fn run(args: &ReconstructArgs, globals: Globals) -> Result<()> {
             "--subdivisions {k} gives more than {MAX_TRIANGLES} triangles on this mesh"
         )));
     }
-    let fitted = Fitted::from_surface(&surface);
+    let fitted = Fitted::from_surface(&surface)?;
     let eval = fitted.evaluator(Method::Smooth)?;
     let rec = Progress::spin(globals, "reconstructing", || {
         reconstruct_mesh(&eval, k as usize)

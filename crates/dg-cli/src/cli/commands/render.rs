@@ -103,7 +103,8 @@ pub fn run(args: &RenderArgs, globals: Globals) -> Result<()> {
     inputs.extend(args.values.as_deref());
     mesh_io::refuse_same(&args.out, &inputs)?;
     let file = args.mesh.display().to_string();
-    let (surface, _input) = mesh_io::open(&args.mesh, args.fit.preset, args.method, globals)?;
+    let (surface, _input) =
+        mesh_io::open_fitted(&args.mesh, args.fit.preset, args.method, globals)?;
     let maps = mesh_io::maps(&surface)?;
     let mesh = surface.mesh();
     let field = if needs_field {
@@ -128,7 +129,7 @@ pub fn run(args: &RenderArgs, globals: Globals) -> Result<()> {
             .unwrap_or_default(),
         (None, None) => String::new(),
     };
-    let fitted = Fitted::from_surface(&surface);
+    let fitted = Fitted::from_surface(&surface)?;
     let spec = DrawSpec {
         method: args.method,
         scalar: Some(scalar),
