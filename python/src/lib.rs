@@ -312,7 +312,8 @@ fn preset_names() -> String {
         .join(", ")
 }
 
-/// Builds and fits the surface of `vertices`, `faces` with the GIL released.
+/// Builds (repairs) the surface of `vertices`, `faces` with the GIL released; it is fitted on
+/// first use.
 fn build_surface(
     py: Python<'_>,
     vertices: &Bound<'_, PyAny>,
@@ -512,7 +513,9 @@ fn curvature<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let options = options(fit, "smooth")?;
     let surface = build_surface(py, V, F, &options)?;
-    let c = py.allow_threads(|| surface.vertex_curvature());
+    let c = py
+        .allow_threads(|| surface.vertex_curvature())
+        .map_err(surface_error)?;
     curvature_dict(py, c, false)
 }
 
@@ -544,6 +547,10 @@ fn geodesic<'py>(
 /// A triangle mesh fitted once and ready to answer: curvature at vertices and at any point,
 /// scalar fields with their gradient, Hessian and Laplacian, geodesic distances and the sparse
 /// operator matrices.
+///
+/// The constructor repairs the mesh; the vertex fits are computed on the first call that
+/// needs them (curvature, fields, matrices) and kept, so a surface asked only for geodesic
+/// distances, its mesh or its repair never fits.
 ///
 /// ``Surface(V, F, fit=None, method="smooth")``: ``V`` float64-convertible ``(n, 3)``, ``F``
 /// integer ``(m, 3)``; ``fit`` a preset name (default ``"jet4"``, as ``dg``); ``method``
@@ -652,7 +659,9 @@ impl PySurface {
     /// Curvature at every vertex: the same ``Curvatures`` as ``nearly_smooth.curvature`` (NaN
     /// rows listed in ``failed``).
     fn vertex_curvature<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let c = py.allow_threads(|| self.inner.vertex_curvature());
+        let c = py
+            .allow_threads(|| self.inner.vertex_curvature())
+            .map_err(surface_error)?;
         curvature_dict(py, c, false)
     }
 
@@ -733,7 +742,9 @@ impl PySurface {
     /// ``c·i .. c·(i+1)`` map vertex values to the ``c`` coefficients of the fitted field at
     /// vertex ``i``.
     fn fitting_matrix<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let m = py.allow_threads(|| self.inner.fitting_matrix());
+        let m = py
+            .allow_threads(|| self.inner.fitting_matrix())
+            .map_err(surface_error)?;
         csr_matrix(py, m)
     }
 
@@ -743,7 +754,9 @@ impl PySurface {
     /// the matrix's attribute ``undefined`` (int64, increasing; set on the returned object, so
     /// a matrix derived from it, e.g. ``G.tocsc()``, does not carry it).
     fn gradient_matrix<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let m = py.allow_threads(|| self.inner.gradient_matrix());
+        let m = py
+            .allow_threads(|| self.inner.gradient_matrix())
+            .map_err(surface_error)?;
         operator_matrix(py, m)
     }
 
@@ -751,7 +764,9 @@ impl PySurface {
     /// symmetric). Its zero rows, where it is undefined, are the attribute ``undefined`` as
     /// for ``gradient_matrix``.
     fn laplacian_matrix<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let m = py.allow_threads(|| self.inner.laplacian_matrix());
+        let m = py
+            .allow_threads(|| self.inner.laplacian_matrix())
+            .map_err(surface_error)?;
         operator_matrix(py, m)
     }
 

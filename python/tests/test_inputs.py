@@ -92,17 +92,17 @@ def test_calls_from_threads_agree(mesh):
 
 
 def test_the_gil_is_released_while_fitting():
-    # While another thread builds a surface, this thread keeps running: the largest pause
-    # between its loop iterations is far shorter than the build (it would be the whole build
-    # if the extension held the GIL).
+    # While another thread builds and fits a surface, this thread keeps running: the largest
+    # pause between its loop iterations is far shorter than the work (it would be the whole
+    # work if the extension held the GIL). The fit is computed on first use: the curvature.
     import threading
     import time
 
     V, F = ns.read_mesh(mesh_path("bunny_70k"))
     start = time.perf_counter()
-    ns.Surface(V, F)
+    ns.Surface(V, F).vertex_curvature()
     alone = time.perf_counter() - start
-    worker = threading.Thread(target=lambda: ns.Surface(V, F))
+    worker = threading.Thread(target=lambda: ns.Surface(V, F).vertex_curvature())
     stamps = []
     worker.start()
     while worker.is_alive():
