@@ -6,7 +6,8 @@
 //! projection onto it gives a [`SurfaceJet`], whose [`JetGeometry`] has the exact curvature,
 //! and the restriction of an ambient polynomial to it ([`AmbientField::restrict`]) has the
 //! exact gradient and Laplace–Beltrami operator. The estimates come from mesh-fit and
-//! mesh-blend through [`Fitted`]; nothing here computes an operator itself.
+//! mesh-blend through a [`nearly_smooth::Surface`] of the mesh and its [`Fitted`] view;
+//! nothing here computes an operator itself.
 
 use std::fmt::Write as _;
 
@@ -22,7 +23,7 @@ use mesh_fit::FitPreset;
 
 use super::Globals;
 use super::args::Method;
-use super::pipeline::Fitted;
+use super::pipeline::{self, Fitted};
 
 /// A smooth surface with closed forms.
 #[derive(Clone, Copy, Debug)]
@@ -155,7 +156,8 @@ pub fn compare(case: &Case, n_points: usize) -> Result<Vec<Row>> {
     let values: Vec<f64> = mesh.positions().iter().map(|p| f.value(p)).collect();
     let mut rows = Vec::new();
     for preset in FitPreset::ALL {
-        let fitted = Fitted::new(mesh, preset, quiet).with_context(|| case.name.clone())?;
+        let surface = pipeline::built_in_surface(mesh, preset)?;
+        let fitted = Fitted::from_surface(&surface).with_context(|| case.name.clone())?;
         let fallbacks = fitted.fit.summary().n_fallback;
         let fields = fitted.field(&values)?;
         for method in [Method::Smooth, Method::Linear] {

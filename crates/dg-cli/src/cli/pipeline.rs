@@ -1,10 +1,10 @@
 //! The paper's pipeline as the commands use it: [`nearly_smooth::Surface`] (repair, vertex
 //! fits, answers per input vertex and on input faces) and the tables of `dg curvature` /
 //! `dg field`. Every number comes from the library crates; this module only arranges them into
-//! columns. [`Fitted`] (the evaluators of both methods over a mesh's fits) remains for the
-//! pictures and `dg demo`; [`Fitted::from_surface`] builds it from a surface's own fit.
+//! columns. [`Fitted`] (the evaluators of both methods over a surface's fits) serves the
+//! pictures, `dg demo` and its accuracy table; [`Fitted::from_surface`] borrows a surface's own
+//! fit.
 
-use std::borrow::Cow;
 use std::path::Path;
 
 use anyhow::{Context, Result};
@@ -15,8 +15,8 @@ use dg_mesh::{SurfacePoint, TriMesh};
 use mesh_blend::{
     BlendError, FaceCorners, Method as BlendMethod, PointEvaluation, SurfaceEvaluator,
 };
-use mesh_fit::{FitPreset, MeshFit, fit_mesh_with};
-use nearly_smooth::{FacePoint, Field, Surface};
+use mesh_fit::{FitPreset, MeshFit};
+use nearly_smooth::{FacePoint, Field, Surface, SurfaceOptions};
 
 use super::Globals;
 use super::args::Method;
@@ -51,47 +51,29 @@ impl From<Method> for BlendMethod {
     }
 }
 
-/// A mesh with its vertex fits and the corner table of the blending step.
+/// A mesh with its vertex fits and the corner table of the blending step, borrowed from a
+/// [`Surface`].
 pub struct Fitted<'m> {
     /// The mesh.
     pub mesh: &'m TriMesh<f64>,
-    /// The vertex patches (borrowed from a `Surface`, or fitted here).
-    pub fit: Cow<'m, MeshFit<f64>>,
+    /// The vertex patches.
+    pub fit: &'m MeshFit<f64>,
     /// Every face's corners in the fit's domains.
-    pub corners: Cow<'m, FaceCorners<f64>>,
+    pub corners: &'m FaceCorners<f64>,
+}
+
+/// The surface of a generated mesh (no repair: it is valid), to be fitted with `preset`.
+///
+/// # Errors
+/// None for the built-in shapes (as [`Surface::from_mesh`]).
+pub fn built_in_surface(mesh: &TriMesh<f64>, preset: FitPreset) -> Result<Surface<f64>> {
+    Ok(Surface::from_mesh(
+        mesh.clone(),
+        &SurfaceOptions::default().with_preset(preset),
+    )?)
 }
 
 impl<'m> Fitted<'m> {
-    /// Fits every vertex of `mesh` with `preset` and builds the corner table.
-    ///
-    /// # Errors
-    /// If the corner table cannot be built from the fit's domains.
-    pub fn new(mesh: &'m TriMesh<f64>, preset: FitPreset, globals: Globals) -> Result<Self> {
-        let fit = Progress::spin(globals, "fitting vertex patches", || {
-            fit_mesh_with(mesh, &preset.options())
-        })
-        .with_context(|| format!("cannot fit the vertex patches ({preset})"))?;
-        let corners = FaceCorners::from_patches(mesh, fit.patches(), fit.polar())
-            .context("cannot build the corner coordinates of the blending step")?;
-        let summary = fit.summary();
-        if summary.n_failed > 0 && !globals.quiet {
-            let first = fit.failed_vertices()[0];
-            let why = match fit.report(first) {
-                Err(e) => e.to_string(),
-                Ok(_) => String::new(),
-            };
-            eprintln!(
-                "dg: note: {} vertices could not be fitted (first: {why}); values that need them are NaN",
-                summary.n_failed
-            );
-        }
-        Ok(Self {
-            mesh,
-            fit: Cow::Owned(fit),
-            corners: Cow::Owned(corners),
-        })
-    }
-
     /// The evaluators over a surface's own fit and corner table (borrowed: nothing is copied
     /// or built again; fitted here if the surface is not yet, see
     /// [`mesh_io::open_fitted`](super::mesh_io::open_fitted)).
@@ -101,8 +83,8 @@ impl<'m> Fitted<'m> {
     pub fn from_surface(surface: &'m Surface<f64>) -> Result<Self> {
         Ok(Self {
             mesh: surface.mesh(),
-            fit: Cow::Borrowed(surface.fit()?),
-            corners: Cow::Borrowed(surface.corners()?),
+            fit: surface.fit()?,
+            corners: surface.corners()?,
         })
     }
 
@@ -110,7 +92,7 @@ impl<'m> Fitted<'m> {
     pub fn evaluator(&self, method: Method) -> Result<SurfaceEvaluator<'_, f64>> {
         Ok(SurfaceEvaluator::try_new(
             self.mesh,
-            &self.corners,
+            self.corners,
             self.fit.patches(),
             method.into(),
         )?)

@@ -30,7 +30,7 @@ use crate::cli::Globals;
 use crate::cli::accuracy;
 use crate::cli::args::{DemoArgs, GlyphKind, Method};
 use crate::cli::picture::{self, DrawSpec, Drawing, Scalar};
-use crate::cli::pipeline::Fitted;
+use crate::cli::pipeline::{self, Fitted};
 use crate::cli::progress::Progress;
 
 /// Sizes of one run of the demo.
@@ -341,8 +341,12 @@ pub fn run(args: &DemoArgs, globals: Globals) -> Result<()> {
         show_progress: false,
         quiet: true,
     };
-    let cf = Fitted::new(&coarse, args.fit.preset, quiet)?;
-    let ff = Fitted::new(&fine, args.fit.preset, quiet)?;
+    let (coarse_surface, fine_surface) = (
+        pipeline::built_in_surface(&coarse, args.fit.preset)?,
+        pipeline::built_in_surface(&fine, args.fit.preset)?,
+    );
+    let cf = Fitted::from_surface(&coarse_surface)?;
+    let ff = Fitted::from_surface(&fine_surface)?;
     let k = sizes.subdivisions;
     let draw = |fitted: &Fitted, method, scalar, field: Option<&[f64]>, k, glyphs| {
         picture::draw(
