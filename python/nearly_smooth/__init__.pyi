@@ -52,7 +52,7 @@ class Field:
         """The same keys at every vertex."""
 
 class Surface:
-    """A triangle mesh fitted once and ready to answer."""
+    """A triangle mesh, repaired at construction and fitted once, on first use."""
 
     def __init__(
         self,
