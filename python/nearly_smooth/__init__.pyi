@@ -73,6 +73,9 @@ class Surface:
     def repair_maps(self) -> Dict[str, npt.NDArray[Any]]: ...
     @property
     def fit(self) -> Optional[str]: ...
+    @property
+    def is_fitted(self) -> bool:
+        """Whether the vertex fits have been computed (on first use)."""
     def vertex_curvature(self) -> Curvatures:
         """As nearly_smooth.curvature."""
     def curvature_at(self, faces: npt.ArrayLike, bary: npt.ArrayLike) -> Curvatures:

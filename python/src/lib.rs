@@ -656,6 +656,12 @@ impl PySurface {
         self.inner.options().fit.preset().map(|p| p.name())
     }
 
+    /// Whether the vertex fits have been computed (by the first call that needs them).
+    #[getter]
+    fn is_fitted(&self) -> bool {
+        self.inner.is_fitted()
+    }
+
     /// Curvature at every vertex: the same ``Curvatures`` as ``nearly_smooth.curvature`` (NaN
     /// rows listed in ``failed``).
     fn vertex_curvature<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {

@@ -49,6 +49,18 @@ def test_distances_on_a_plane_are_euclidean_also_from_points():
     assert np.abs(both - np.minimum(d, np.linalg.norm(V - V[0], axis=1))).max() < 1e-12
 
 
+def test_distances_do_not_fit_the_surface():
+    # The fit is computed by the first call that needs it; distances never need it.
+    V, F = ns.read_mesh(mesh_path("icosphere_L3"))
+    s = ns.Surface(V, F)
+    d = s.geodesic(sources=[0])
+    assert not s.is_fitted
+    assert np.array_equal(d, ns.geodesic(V, F, sources=[0]))
+    s.vertex_curvature()
+    assert s.is_fitted
+    assert np.array_equal(s.geodesic(sources=[0]), d)
+
+
 def test_unreachable_vertices_are_infinite():
     # Two separate tetrahedra: distances from the first never reach the second.
     V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)
