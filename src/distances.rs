@@ -1,7 +1,7 @@
 //! Exact geodesic distances on the surface's mesh, per input vertex or as a field.
 
 use dg_core::Real;
-use dg_geodesic::{GeodesicSolver, GeodesicSource};
+use dg_geodesic::{GeodesicOptions, GeodesicSolver, GeodesicSource};
 
 use crate::error::SurfaceError;
 use crate::field::Field;
@@ -12,7 +12,9 @@ impl<T: Real> Surface<T> {
     /// Exact polyhedral geodesic distance from the nearest source to every input vertex
     /// (`+∞` where no source is reachable, e.g. on another connected component; NaN for an
     /// input vertex that is on no face). Computed on the mesh alone: it never fits the surface,
-    /// and works on a surface whose fit fails.
+    /// and works on a surface whose fit fails. One propagation runs with the surface's
+    /// [`parallelism`](crate::SurfaceOptions::parallelism) (the same distances bit for bit
+    /// either way).
     ///
     /// # Errors
     /// [`SurfaceError::VertexOutOfRange`] / [`SurfaceError::FaceOutOfRange`] /
@@ -28,7 +30,10 @@ impl<T: Real> Surface<T> {
                 )),
             })
             .collect::<Result<Vec<_>, SurfaceError>>()?;
-        let distances = GeodesicSolver::new(self.mesh()).distances(&sources)?;
+        let parallelism = self.options().parallelism;
+        let options = GeodesicOptions::default().with_parallelism(parallelism);
+        let distances = GeodesicSolver::new_with(self.mesh(), parallelism)
+            .distances_with(&sources, &options)?;
         Ok(self
             .input()
             .rows_to_input(distances, dg_core::lit(f64::NAN)))
