@@ -100,8 +100,8 @@ pub struct GeodesicStats {
     pub windows_propagated: usize,
     /// Windows dropped by a pruning rule (endpoint walk, degenerate width, distance cap).
     pub windows_pruned: usize,
-    /// Largest number of windows waiting in the queue at one time (the working memory is
-    /// about 48 bytes per window for `f64`, plus `O(V + F)`).
+    /// Largest number of windows waiting in the queue, counted at the end of each round (the
+    /// working memory is about 48 bytes per window for `f64`, plus `O(V + F)`).
     pub peak_windows: usize,
     /// Pseudo-source emissions (sources, saddle and boundary vertices; re-emissions count).
     pub pseudo_sources: usize,

@@ -36,9 +36,9 @@
 //! distance `σ`, so that the distance it carries to a point `x` of the interval is
 //! `σ + |x − s|` along a straight ray in the unfolding. Windows are organised the VTP way
 //! (Qin et al. 2016): a vertex-oriented priority queue keyed by `(smallest pending distance,
-//! vertex id)` with stale-entry checks; per-half-edge lists of pending windows; popping vertex
-//! `c` crosses all windows waiting on the edges opposite `c`, first updating `d(c)` and then
-//! creating at most two children per window. Every pruning rule drops only rays that a
+//! vertex id)` with stale-entry checks; one list of pending windows per vertex (those waiting
+//! on the edges opposite it); popping vertex `c` crosses all of them, first updating `d(c)`
+//! and then creating at most two children per window. Every pruning rule drops only rays that a
 //! strictly shorter real path beats:
 //! - *endpoint walk*: `d(P) + |P x| < σ + |x − s|` for an endpoint `P` of the window's edge;
 //!   as `σ + |x − s| − |P x|` is monotone along the edge, the beaten part is an end interval
@@ -83,8 +83,8 @@
 //! # Layout
 //! `geometry` packs the frames of the half-edges from dg-mesh's intrinsic layer; `window`
 //! holds the window algebra (pure functions: distances, ties of two windows, trimming,
-//! the child windows of a face crossing); `engine` the propagation in rounds; `api` the public types;
-//! `path` the tracing of shortest paths.
+//! the child windows of a face crossing); `engine` the propagation in rounds; `api` the public
+//! types; `path` the tracing of shortest paths.
 //!
 //! # References
 //! - J. S. B. Mitchell, D. M. Mount, C. H. Papadimitriou, "The discrete geodesic problem",
