@@ -180,6 +180,11 @@ impl RingStencils {
     pub fn rows(&self) -> &Csr<VertexId> {
         &self.rows
     }
+
+    /// The flat rows, taken out of the stencils (no copy).
+    pub fn into_rows(self) -> Csr<VertexId> {
+        self.rows
+    }
 }
 
 fn ring_stencil<T: Real>(

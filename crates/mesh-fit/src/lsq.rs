@@ -79,7 +79,7 @@ fn cholesky_inverse_fixed<T: Real, const K: usize>(
             row[j] = T::one();
         }
     }
-    // `l[q][i]`: L column-major (column q holds rows i ≥ q).
+    // `l[q][i]`: L column-major (column q holds rows i ≥ q; the rest stays zero).
     let mut l = [[T::zero(); K]; K];
     for j in 0..K {
         let d = acc[j][j];
@@ -88,12 +88,12 @@ fn cholesky_inverse_fixed<T: Real, const K: usize>(
         }
         let ljj = d.sqrt();
         let inv = T::one() / ljj;
-        let mut col = [T::zero(); K];
+        let col = &mut l[j];
         col[j] = ljj;
         for (c, x) in col.iter_mut().zip(&acc[j]).skip(j + 1) {
             *c = *x * inv;
         }
-        l[j] = col;
+        let col = &l[j];
         // Subtract the new column's products from every later column's pending sums.
         for c in j + 1..K {
             let lc = col[c];
@@ -134,19 +134,38 @@ fn cholesky_inverse_fixed<T: Real, const K: usize>(
         }
         out[c][..c + 1].copy_from_slice(&inv[c][..c + 1]);
     }
-    out[..k]
-        .iter()
-        .all(|row| row[..k].iter().all(|x| x.is_finite()))
+    out[..k].iter().all(|row| all_finite(&row[..k]))
 }
 
-fn frobenius<T: Real>(a: &Square<T>, k: usize) -> T {
-    let mut s = T::zero();
-    for row in &a[..k] {
-        for &x in &row[..k] {
+/// `(‖a‖_F, ‖b‖_F)` of the leading `k × k` blocks, each sum in row-major order; the two sums
+/// are formed side by side so that neither waits on its own additions alone.
+fn frobenius_pair<T: Real>(a: &Square<T>, b: &Square<T>, k: usize) -> (T, T) {
+    let (mut s, mut t) = (T::zero(), T::zero());
+    for (ra, rb) in a[..k].iter().zip(&b[..k]) {
+        for (&x, &y) in ra[..k].iter().zip(&rb[..k]) {
             s += x * x;
+            t += y * y;
         }
     }
-    s.sqrt()
+    (s.sqrt(), t.sqrt())
+}
+
+/// Whether every value is finite. `x − x` is `0` for a finite `x` and NaN for an infinite or
+/// NaN one, and a sum holding a NaN stays NaN: the lanes' sums are all zero exactly when every
+/// value is finite. There is no early exit, so the loop runs in vector lanes.
+pub(crate) fn all_finite<T: Real>(xs: &[T]) -> bool {
+    const L: usize = 8;
+    let mut acc = [T::zero(); L];
+    let mut chunks = xs.chunks_exact(L);
+    for c in &mut chunks {
+        for (a, &x) in acc.iter_mut().zip(c) {
+            *a += x - x;
+        }
+    }
+    for &x in chunks.remainder() {
+        acc[0] += x - x;
+    }
+    acc.iter().all(|a| *a == T::zero())
 }
 
 impl<T: Real> Lsq<T> {
@@ -169,7 +188,7 @@ impl<T: Real> Lsq<T> {
 
     /// Whether every design value and weight is finite.
     pub(crate) fn is_finite(&self) -> bool {
-        self.rows.iter().all(|x| x.is_finite()) && self.weights.iter().all(|x| x.is_finite())
+        all_finite(&self.rows) && all_finite(&self.weights)
     }
 
     /// `N = AᵀW²A`: `N_rc = Σ_j (a_jr w_j²) a_jc`, summed over the rows `j` in order, one
@@ -241,7 +260,8 @@ impl<T: Real> Lsq<T> {
         let n = self.normal_matrix(k);
         let mut ni = [[T::zero(); MAX_MONOMIALS]; MAX_MONOMIALS];
         if cholesky_inverse(&n, k, &mut ni) {
-            to_f64((frobenius(&n, k) * frobenius(&ni, k)).sqrt())
+            let (fa, fb) = frobenius_pair(&n, &ni, k);
+            to_f64((fa * fb).sqrt())
         } else {
             f64::INFINITY
         }
@@ -254,7 +274,8 @@ impl<T: Real> Lsq<T> {
         if !cholesky_inverse(&n, k, ni) {
             return None;
         }
-        let condition = to_f64((frobenius(&n, k) * frobenius(ni, k)).sqrt());
+        let (fa, fb) = frobenius_pair(&n, ni, k);
+        let condition = to_f64((fa * fb).sqrt());
         (condition <= to_f64(epsilon::<T>()).powf(-1.0 / 3.0)).then_some(condition)
     }
 

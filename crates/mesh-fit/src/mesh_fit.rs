@@ -175,18 +175,58 @@ fn fit_mesh_on<T: Real>(
         scales: &scales,
         domain,
     };
-    let (stencils, fits) = Csr::build(n, options.parallelism, Workspace::new, |ws, i, out| {
+    // Patches and reports are written straight into their final arrays (a vertex's result is
+    // a few hundred bytes: staging them per task and then appending cost page faults and
+    // copies of the whole fit). The stencil a fit used is a prefix, of `report.rows` points, of
+    // the vertex's ring stencil or polar 1-ring + 2-ring (empty for a failed fit), so the
+    // stencil rows are cut from those afterwards.
+    let fit_one = |ws: &mut Workspace<T>, i: usize| {
         let v = VertexId(i as u32);
         match context.fit(v, ws) {
-            Ok((patch, report)) => {
-                out.extend_from_slice(&ws.ids);
-                (patch, Ok(report))
-            }
+            Ok((patch, report)) => (patch, Ok(report)),
             Err(e) => (Patch::constant(mesh.position(v)), Err(e)),
         }
-    });
-    drop(rings);
-    let (patches, reports) = fits.into_iter().unzip();
+    };
+    let mut patches = Vec::with_capacity(n);
+    let mut reports = Vec::with_capacity(n);
+    match options.parallelism {
+        Parallelism::Sequential => {
+            let mut ws = Workspace::new();
+            for i in 0..n {
+                let (patch, report) = fit_one(&mut ws, i);
+                patches.push(patch);
+                reports.push(report);
+            }
+        }
+        Parallelism::Rayon => (0..n)
+            .into_par_iter()
+            .with_min_len(256)
+            .map_init(Workspace::new, fit_one)
+            .unzip_into_vecs(&mut patches, &mut reports),
+    }
+    let lengths: Vec<usize> = reports
+        .iter()
+        .map(|r: &VertexReport| r.as_ref().map_or(0, |r| r.rows))
+        .collect();
+    let stencils = match (&polar, rings) {
+        (Some(p), _) => Csr::from_lengths(&lengths, options.parallelism, |i, row| {
+            let v = VertexId(i as u32);
+            let all = p.one_ring(v).iter().chain(p.two_ring(v));
+            for (x, &(w, _)) in row.iter_mut().zip(all) {
+                *x = w;
+            }
+        }),
+        (None, Some(r)) => {
+            if (0..n).all(|i| lengths[i] == r.stencil(VertexId(i as u32)).len()) {
+                r.into_rows()
+            } else {
+                Csr::from_lengths(&lengths, options.parallelism, |i, row| {
+                    row.copy_from_slice(&r.stencil(VertexId(i as u32))[..row.len()]);
+                })
+            }
+        }
+        (None, None) => unreachable!("one domain per patch kind"),
+    };
     Ok(MeshFit {
         positions: mesh.positions().to_vec(),
         options: *options,
