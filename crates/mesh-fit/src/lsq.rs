@@ -150,7 +150,7 @@ fn frobenius_pair<T: Real>(a: &Square<T>, b: &Square<T>, k: usize) -> (T, T) {
     (s.sqrt(), t.sqrt())
 }
 
-/// Whether every value is finite. `x − x` is `0` for a finite `x` and NaN for an infinite or
+/// Whether every value is finite. `0 · x` is `±0` for a finite `x` and NaN for an infinite or
 /// NaN one, and a sum holding a NaN stays NaN: the lanes' sums are all zero exactly when every
 /// value is finite. There is no early exit, so the loop runs in vector lanes.
 pub(crate) fn all_finite<T: Real>(xs: &[T]) -> bool {
@@ -159,13 +159,44 @@ pub(crate) fn all_finite<T: Real>(xs: &[T]) -> bool {
     let mut chunks = xs.chunks_exact(L);
     for c in &mut chunks {
         for (a, &x) in acc.iter_mut().zip(c) {
-            *a += x - x;
+            *a += x * T::zero();
         }
     }
     for &x in chunks.remainder() {
-        acc[0] += x - x;
+        acc[0] += x * T::zero();
     }
     acc.iter().all(|a| *a == T::zero())
+}
+
+/// One `R × C` block of the normal matrix at `(r0, c0)`: `N_rc = Σ_j (a_jr w_j²) a_jc` over
+/// the padded rows (16 design values, then 16 weighted ones) in row order, the `R·C` sums in
+/// registers. Entries outside the leading `k × k` are not stored.
+#[inline(always)]
+fn normal_block<T: Real, const R: usize, const C: usize>(
+    rows: &[T],
+    r0: usize,
+    c0: usize,
+    k: usize,
+    n: &mut Square<T>,
+) {
+    const W: usize = NORMAL_WIDTH;
+    let zero_r = [T::zero(); R];
+    let zero_c = [T::zero(); C];
+    let mut acc = [[T::zero(); C]; R];
+    for row in rows.chunks_exact(2 * W) {
+        let a: &[T; C] = row[c0..c0 + C].try_into().unwrap_or(&zero_c);
+        let ar: &[T; R] = row[W + r0..W + r0 + R].try_into().unwrap_or(&zero_r);
+        for u in 0..R {
+            for t in 0..C {
+                acc[u][t] += ar[u] * a[t];
+            }
+        }
+    }
+    for u in 0..R.min(k - r0) {
+        for t in 0..C.min(k - c0) {
+            n[r0 + u][c0 + t] = acc[u][t];
+        }
+    }
 }
 
 impl<T: Real> Lsq<T> {
@@ -220,25 +251,16 @@ impl<T: Real> Lsq<T> {
             }
         }
         let mut n = [[T::zero(); MAX_MONOMIALS]; MAX_MONOMIALS];
-        let blocks = k.div_ceil(B);
-        let zero = [T::zero(); B];
-        for rb in 0..blocks {
-            for cb in rb..blocks {
-                let (r0, c0) = (rb * B, cb * B);
-                let mut acc = [[T::zero(); B]; B];
-                for row in padded.chunks_exact(2 * W).take(m) {
-                    let a: &[T; B] = row[c0..c0 + B].try_into().unwrap_or(&zero);
-                    let ar: &[T; B] = row[W + r0..W + r0 + B].try_into().unwrap_or(&zero);
-                    for u in 0..B {
-                        for t in 0..B {
-                            acc[u][t] += ar[u] * a[t];
-                        }
-                    }
-                }
-                for u in 0..B.min(k - r0) {
-                    for t in 0..B.min(k - c0) {
-                        n[r0 + u][c0 + t] = acc[u][t];
-                    }
+        // Blocks of 4 rows and columns; a last block of one or two is 2 wide, so that at most
+        // one padded row or column is summed (the copy is 16 wide: every block stays inside).
+        let rows = &padded[..2 * W * m];
+        for r0 in (0..k).step_by(B) {
+            for c0 in (r0..k).step_by(B) {
+                match (k - r0 > 2, k - c0 > 2) {
+                    (true, true) => normal_block::<T, B, B>(rows, r0, c0, k, &mut n),
+                    (true, false) => normal_block::<T, B, 2>(rows, r0, c0, k, &mut n),
+                    (false, true) => normal_block::<T, 2, B>(rows, r0, c0, k, &mut n),
+                    (false, false) => normal_block::<T, 2, 2>(rows, r0, c0, k, &mut n),
                 }
             }
         }
@@ -435,5 +457,42 @@ impl<T: Real> Lsq<T> {
             condition,
             method: PseudoInverseMethod::Svd,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::all_finite;
+
+    fn check<T: dg_core::Real>() {
+        let big = dg_core::lit::<T>(1e30);
+        for len in [0usize, 1, 7, 8, 9, 17, 40] {
+            let mut xs: Vec<T> = (0..len)
+                .map(|i| dg_core::lit::<T>(i as f64 - 3.5) * big)
+                .collect();
+            assert!(all_finite(&xs));
+            for bad in [
+                T::one() / T::zero(),
+                -(T::one() / T::zero()),
+                T::zero() / T::zero(),
+            ] {
+                for at in 0..len {
+                    let keep = xs[at];
+                    xs[at] = bad;
+                    assert!(!all_finite(&xs), "len {len}, bad value at {at}");
+                    xs[at] = keep;
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn finiteness_of_every_position_f64() {
+        check::<f64>();
+    }
+
+    #[test]
+    fn finiteness_of_every_position_f32() {
+        check::<f32>();
     }
 }
