@@ -79,7 +79,7 @@ fn cholesky_inverse_fixed<T: Real, const K: usize>(
             row[j] = T::one();
         }
     }
-    // `l[q][i]`: L column-major (column q holds rows i ≥ q).
+    // `l[q][i]`: L column-major (column q holds rows i ≥ q; the rest stays zero).
     let mut l = [[T::zero(); K]; K];
     for j in 0..K {
         let d = acc[j][j];
@@ -88,12 +88,12 @@ fn cholesky_inverse_fixed<T: Real, const K: usize>(
         }
         let ljj = d.sqrt();
         let inv = T::one() / ljj;
-        let mut col = [T::zero(); K];
+        let col = &mut l[j];
         col[j] = ljj;
         for (c, x) in col.iter_mut().zip(&acc[j]).skip(j + 1) {
             *c = *x * inv;
         }
-        l[j] = col;
+        let col = &l[j];
         // Subtract the new column's products from every later column's pending sums.
         for c in j + 1..K {
             let lc = col[c];
@@ -134,19 +134,69 @@ fn cholesky_inverse_fixed<T: Real, const K: usize>(
         }
         out[c][..c + 1].copy_from_slice(&inv[c][..c + 1]);
     }
-    out[..k]
-        .iter()
-        .all(|row| row[..k].iter().all(|x| x.is_finite()))
+    out[..k].iter().all(|row| all_finite(&row[..k]))
 }
 
-fn frobenius<T: Real>(a: &Square<T>, k: usize) -> T {
-    let mut s = T::zero();
-    for row in &a[..k] {
-        for &x in &row[..k] {
+/// `(‖a‖_F, ‖b‖_F)` of the leading `k × k` blocks, each sum in row-major order; the two sums
+/// are formed side by side so that neither waits on its own additions alone.
+fn frobenius_pair<T: Real>(a: &Square<T>, b: &Square<T>, k: usize) -> (T, T) {
+    let (mut s, mut t) = (T::zero(), T::zero());
+    for (ra, rb) in a[..k].iter().zip(&b[..k]) {
+        for (&x, &y) in ra[..k].iter().zip(&rb[..k]) {
             s += x * x;
+            t += y * y;
         }
     }
-    s.sqrt()
+    (s.sqrt(), t.sqrt())
+}
+
+/// Whether every value is finite. `0 · x` is `±0` for a finite `x` and NaN for an infinite or
+/// NaN one, and a sum holding a NaN stays NaN: the lanes' sums are all zero exactly when every
+/// value is finite. There is no early exit, so the loop runs in vector lanes.
+pub(crate) fn all_finite<T: Real>(xs: &[T]) -> bool {
+    const L: usize = 8;
+    let mut acc = [T::zero(); L];
+    let mut chunks = xs.chunks_exact(L);
+    for c in &mut chunks {
+        for (a, &x) in acc.iter_mut().zip(c) {
+            *a += x * T::zero();
+        }
+    }
+    for &x in chunks.remainder() {
+        acc[0] += x * T::zero();
+    }
+    acc.iter().all(|a| *a == T::zero())
+}
+
+/// One `R × C` block of the normal matrix at `(r0, c0)`: `N_rc = Σ_j (a_jr w_j²) a_jc` over
+/// the padded rows (16 design values, then 16 weighted ones) in row order, the `R·C` sums in
+/// registers. Entries outside the leading `k × k` are not stored.
+#[inline(always)]
+fn normal_block<T: Real, const R: usize, const C: usize>(
+    rows: &[T],
+    r0: usize,
+    c0: usize,
+    k: usize,
+    n: &mut Square<T>,
+) {
+    const W: usize = NORMAL_WIDTH;
+    let zero_r = [T::zero(); R];
+    let zero_c = [T::zero(); C];
+    let mut acc = [[T::zero(); C]; R];
+    for row in rows.chunks_exact(2 * W) {
+        let a: &[T; C] = row[c0..c0 + C].try_into().unwrap_or(&zero_c);
+        let ar: &[T; R] = row[W + r0..W + r0 + R].try_into().unwrap_or(&zero_r);
+        for u in 0..R {
+            for t in 0..C {
+                acc[u][t] += ar[u] * a[t];
+            }
+        }
+    }
+    for u in 0..R.min(k - r0) {
+        for t in 0..C.min(k - c0) {
+            n[r0 + u][c0 + t] = acc[u][t];
+        }
+    }
 }
 
 impl<T: Real> Lsq<T> {
@@ -169,7 +219,7 @@ impl<T: Real> Lsq<T> {
 
     /// Whether every design value and weight is finite.
     pub(crate) fn is_finite(&self) -> bool {
-        self.rows.iter().all(|x| x.is_finite()) && self.weights.iter().all(|x| x.is_finite())
+        all_finite(&self.rows) && all_finite(&self.weights)
     }
 
     /// `N = AᵀW²A`: `N_rc = Σ_j (a_jr w_j²) a_jc`, summed over the rows `j` in order, one
@@ -201,25 +251,16 @@ impl<T: Real> Lsq<T> {
             }
         }
         let mut n = [[T::zero(); MAX_MONOMIALS]; MAX_MONOMIALS];
-        let blocks = k.div_ceil(B);
-        let zero = [T::zero(); B];
-        for rb in 0..blocks {
-            for cb in rb..blocks {
-                let (r0, c0) = (rb * B, cb * B);
-                let mut acc = [[T::zero(); B]; B];
-                for row in padded.chunks_exact(2 * W).take(m) {
-                    let a: &[T; B] = row[c0..c0 + B].try_into().unwrap_or(&zero);
-                    let ar: &[T; B] = row[W + r0..W + r0 + B].try_into().unwrap_or(&zero);
-                    for u in 0..B {
-                        for t in 0..B {
-                            acc[u][t] += ar[u] * a[t];
-                        }
-                    }
-                }
-                for u in 0..B.min(k - r0) {
-                    for t in 0..B.min(k - c0) {
-                        n[r0 + u][c0 + t] = acc[u][t];
-                    }
+        // Blocks of 4 rows and columns; a last block of one or two is 2 wide, so that at most
+        // one padded row or column is summed (the copy is 16 wide: every block stays inside).
+        let rows = &padded[..2 * W * m];
+        for r0 in (0..k).step_by(B) {
+            for c0 in (r0..k).step_by(B) {
+                match (k - r0 > 2, k - c0 > 2) {
+                    (true, true) => normal_block::<T, B, B>(rows, r0, c0, k, &mut n),
+                    (true, false) => normal_block::<T, B, 2>(rows, r0, c0, k, &mut n),
+                    (false, true) => normal_block::<T, 2, B>(rows, r0, c0, k, &mut n),
+                    (false, false) => normal_block::<T, 2, 2>(rows, r0, c0, k, &mut n),
                 }
             }
         }
@@ -241,7 +282,8 @@ impl<T: Real> Lsq<T> {
         let n = self.normal_matrix(k);
         let mut ni = [[T::zero(); MAX_MONOMIALS]; MAX_MONOMIALS];
         if cholesky_inverse(&n, k, &mut ni) {
-            to_f64((frobenius(&n, k) * frobenius(&ni, k)).sqrt())
+            let (fa, fb) = frobenius_pair(&n, &ni, k);
+            to_f64((fa * fb).sqrt())
         } else {
             f64::INFINITY
         }
@@ -254,7 +296,8 @@ impl<T: Real> Lsq<T> {
         if !cholesky_inverse(&n, k, ni) {
             return None;
         }
-        let condition = to_f64((frobenius(&n, k) * frobenius(ni, k)).sqrt());
+        let (fa, fb) = frobenius_pair(&n, ni, k);
+        let condition = to_f64((fa * fb).sqrt());
         (condition <= to_f64(epsilon::<T>()).powf(-1.0 / 3.0)).then_some(condition)
     }
 
@@ -414,5 +457,42 @@ impl<T: Real> Lsq<T> {
             condition,
             method: PseudoInverseMethod::Svd,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::all_finite;
+
+    fn check<T: dg_core::Real>() {
+        let big = dg_core::lit::<T>(1e30);
+        for len in [0usize, 1, 7, 8, 9, 17, 40] {
+            let mut xs: Vec<T> = (0..len)
+                .map(|i| dg_core::lit::<T>(i as f64 - 3.5) * big)
+                .collect();
+            assert!(all_finite(&xs));
+            for bad in [
+                T::one() / T::zero(),
+                -(T::one() / T::zero()),
+                T::zero() / T::zero(),
+            ] {
+                for at in 0..len {
+                    let keep = xs[at];
+                    xs[at] = bad;
+                    assert!(!all_finite(&xs), "len {len}, bad value at {at}");
+                    xs[at] = keep;
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn finiteness_of_every_position_f64() {
+        check::<f64>();
+    }
+
+    #[test]
+    fn finiteness_of_every_position_f32() {
+        check::<f32>();
     }
 }
