@@ -11,7 +11,8 @@
 //! Prints one line `key=value ...`: faces, best wall time of the propagation on the calling
 //! thread (`solve_s`) and spread over the rayon pool (`parallel_s`; `RAYON_NUM_THREADS` sets
 //! its size), the solver's construction timed apart, windows propagated per face and ns per
-//! propagated window (of the one-thread run).
+//! propagated window (of the one-thread run), and a fingerprint of the vertex distances (the
+//! same for both runs, checked; compare it across builds).
 
 use std::time::Instant;
 
@@ -52,24 +53,29 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let solver = GeodesicSolver::new(&mesh);
     let build = t.elapsed().as_secs_f64();
     let sources = [GeodesicSource::Vertex(VertexId(source))];
-    let time = |parallelism: Parallelism| -> Result<(f64, GeodesicStats), GeodesicError> {
+    let time = |parallelism: Parallelism| -> Result<(f64, GeodesicStats, u64), GeodesicError> {
         let options = GeodesicOptions::default().with_parallelism(parallelism);
         let mut best = f64::INFINITY;
         let mut stats = GeodesicStats::default();
+        let mut hash = 0;
         for _ in 0..repeats.max(1) {
             let t = Instant::now();
             let field = solver.solve(&sources, &options)?;
             best = best.min(t.elapsed().as_secs_f64());
             stats = field.stats();
+            hash = fingerprint(field.distances());
         }
-        Ok((best, stats))
+        Ok((best, stats, hash))
     };
-    let (best, s) = time(Parallelism::Sequential)?;
-    let (parallel, _) = time(Parallelism::Rayon)?;
+    let (best, s, hash) = time(Parallelism::Sequential)?;
+    let (parallel, _, parallel_hash) = time(Parallelism::Rayon)?;
+    if parallel_hash != hash {
+        return Err("the parallel propagation differs from the sequential one".into());
+    }
     let nf = mesh.n_faces() as f64;
     println!(
         "faces={} build_s={build:.4} solve_s={best:.4} parallel_s={parallel:.4} windows_created={} windows_propagated={} \
-         propagated_per_face={:.2} ns_per_window={:.1} peak_windows={} rounds={}",
+         propagated_per_face={:.2} ns_per_window={:.1} peak_windows={} rounds={} distances={hash:016x}",
         mesh.n_faces(),
         s.windows_created,
         s.windows_propagated,
@@ -79,4 +85,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         s.rounds
     );
     Ok(())
+}
+
+/// FNV-1a hash of the bits of the vertex distances: equal outputs of two builds (or of the
+/// two parallelisms) have equal fingerprints.
+fn fingerprint(distances: &[f64]) -> u64 {
+    distances.iter().fold(0xcbf2_9ce4_8422_2325, |h, d| {
+        (h ^ d.to_bits()).wrapping_mul(0x0100_0000_01b3)
+    })
 }

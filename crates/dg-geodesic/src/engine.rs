@@ -268,13 +268,16 @@ pub(crate) struct Run<'a, T> {
     barrier: Vec<Barrier<T>>,
     /// Emptied window lists for reuse, per insertion group.
     pools: Vec<Vec<Vec<Window<T>>>>,
-    heap: BinaryHeap<Entry>,
+    /// The queue, one heap per insertion group (each pushed to by its own inserter; a round
+    /// pops all of them, in parallel when they are large).
+    queues: Vec<BinaryHeap<Entry>>,
+    /// What each group popped for the next round (buffers kept from round to round).
+    popped: Vec<Popped<T>>,
     /// The entries popped for the next round: emissions `(v, σ)` and crossings.
     emits: Vec<(u32, T)>,
     batches: Vec<u32>,
     /// Buffers kept from round to round.
     spare: Vec<PieceOutput<T>>,
-    entries: Vec<Entry>,
     stats: GeodesicStats,
     alive: usize,
     kept: Vec<Window<T>>,
@@ -308,11 +311,11 @@ impl<'a, T: Real> Run<'a, T> {
                 conn.vout.len()
             ],
             pools: (0..INSERT_GROUPS).map(|_| Vec::new()).collect(),
-            heap: BinaryHeap::new(),
+            queues: (0..INSERT_GROUPS).map(|_| BinaryHeap::new()).collect(),
+            popped: (0..INSERT_GROUPS).map(|_| Popped::default()).collect(),
             emits: Vec::new(),
             batches: Vec::new(),
             spare: Vec::new(),
-            entries: Vec::new(),
             stats: GeodesicStats::default(),
             alive: 0,
             kept: Vec::new(),
@@ -354,28 +357,18 @@ impl<'a, T: Real> Run<'a, T> {
         self.emits.extend(emit.iter().map(|&v| (v, T::zero())));
         self.round(Some(setup));
         let cap = key_of(self.max_distance);
-        while let Some(top) = self.heap.peek() {
-            if top.key > cap {
+        while let Some(top) = self
+            .queues
+            .iter()
+            .filter_map(|q| q.peek())
+            .map(|e| e.key)
+            .min()
+        {
+            if top > cap {
                 break;
             }
-            let limit = (f64::from_bits(top.key) + self.band).to_bits().min(cap);
-            while let Some(&e) = self.heap.peek() {
-                if e.key > limit {
-                    break;
-                }
-                self.heap.pop();
-                let v = e.vertex() as usize;
-                if e.kind() == KIND_EMIT {
-                    let d = self.dist.get::<T>(e.vertex());
-                    if key_of(d) == e.key && d < self.emitted[v] - self.tol * self.conn.vscale[v] {
-                        self.emitted[v] = d;
-                        self.emits.push((e.vertex(), d));
-                    }
-                } else if self.pkey[v] == e.key {
-                    self.pkey[v] = u64::MAX;
-                    self.batches.push(e.vertex());
-                }
-            }
+            let limit = (f64::from_bits(top) + self.band).to_bits().min(cap);
+            self.pop_round(limit);
             self.round(None);
         }
         let inf = lit::<T>(f64::INFINITY);
@@ -392,6 +385,40 @@ impl<'a, T: Real> Run<'a, T> {
             kept: self.kept,
             points: self.points,
         }
+    }
+
+    /// Pops the entries up to `limit` of every queue into `self.emits` and `self.batches`,
+    /// in the order of one global queue: emissions by `(key, vertex)`, crossings by vertex.
+    fn pop_round(&mut self, limit: u64) {
+        let group_size = self.group_size;
+        let ctx = (&self.dist, &self.conn.vscale[..], self.tol);
+        let queued: usize = self.queues.iter().map(|q| q.len()).sum();
+        if self.parallelism.is_parallel() && queued > MIN_PARALLEL_POPS {
+            self.queues
+                .par_iter_mut()
+                .zip(self.emitted.par_chunks_mut(group_size))
+                .zip(self.pkey.par_chunks_mut(group_size))
+                .zip(self.popped.par_iter_mut())
+                .enumerate()
+                .for_each(|(g, (((q, emitted), pkey), out))| {
+                    pop_group(q, emitted, pkey, g * group_size, limit, ctx, out)
+                });
+        } else {
+            self.queues
+                .iter_mut()
+                .zip(self.emitted.chunks_mut(group_size))
+                .zip(self.pkey.chunks_mut(group_size))
+                .zip(self.popped.iter_mut())
+                .enumerate()
+                .for_each(|(g, (((q, emitted), pkey), out))| {
+                    pop_group(q, emitted, pkey, g * group_size, limit, ctx, out)
+                });
+        }
+        for out in self.popped.iter_mut() {
+            self.emits.append(&mut out.emits);
+            self.batches.append(&mut out.batches);
+        }
+        self.emits.sort_unstable_by_key(|&(v, d)| (key_of(d), v));
     }
 
     /// One round: the crossing phase over the popped vertices (`self.emits`: emit with `σ`;
@@ -492,7 +519,7 @@ impl<'a, T: Real> Run<'a, T> {
                     && self.queued[vi] != key
                 {
                     self.queued[vi] = key;
-                    self.heap.push(Entry::new(key, v, KIND_EMIT));
+                    self.queues[vi / group_size].push(Entry::new(key, v, KIND_EMIT));
                 }
             }
             add_stats(&mut self.stats, &piece.stats);
@@ -516,10 +543,18 @@ impl<'a, T: Real> Run<'a, T> {
                 .zip(self.pkey.par_chunks_mut(group_size))
                 .zip(self.next_id.par_chunks_mut(group_size))
                 .zip(self.pools.par_chunks_mut(1))
+                .zip(self.queues.par_chunks_mut(1))
                 .enumerate()
-                .map(|(g, (((pending, pkey), next_id), pools))| {
-                    let mut inserter =
-                        Inserter::new(pending, pkey, next_id, pools, g * group_size, group_size);
+                .map(|(g, ((((pending, pkey), next_id), pools), queues))| {
+                    let mut inserter = Inserter::new(
+                        pending,
+                        pkey,
+                        next_id,
+                        pools,
+                        queues,
+                        g * group_size,
+                        group_size,
+                    );
                     for piece in pieces {
                         let r = piece.group_start[g] as usize..piece.group_start[g + 1] as usize;
                         for &k in &piece.order[r] {
@@ -536,10 +571,10 @@ impl<'a, T: Real> Run<'a, T> {
                 &mut self.pkey,
                 &mut self.next_id,
                 &mut self.pools,
+                &mut self.queues,
                 0,
                 group_size,
             );
-            inserter.entries = std::mem::take(&mut self.entries);
             for piece in &pieces {
                 for &(c, w) in &piece.children {
                     inserter.insert(&ctx, c, w);
@@ -548,18 +583,65 @@ impl<'a, T: Real> Run<'a, T> {
             vec![inserter]
         };
         for inserter in inserters {
-            self.heap.extend(inserter.entries.iter().copied());
             self.alive += inserter.inserted;
             self.stats.windows_pruned += inserter.pruned;
-            let mut entries = inserter.entries;
-            entries.clear();
-            self.entries = entries;
         }
         for mut piece in pieces {
             piece.clear();
             self.spare.push(piece);
         }
         self.stats.peak_windows = self.stats.peak_windows.max(self.alive);
+    }
+}
+
+/// What one insertion group pops for a round.
+struct Popped<T> {
+    emits: Vec<(u32, T)>,
+    batches: Vec<u32>,
+}
+
+impl<T> Default for Popped<T> {
+    fn default() -> Self {
+        Self {
+            emits: Vec::new(),
+            batches: Vec::new(),
+        }
+    }
+}
+
+/// Queue entries below which a round's queues are popped on the calling thread.
+const MIN_PARALLEL_POPS: usize = 4096;
+
+/// Pops the entries up to `limit` of one group's queue (vertices from `base`): the
+/// emissions still due and the crossings still pending (stale entries are dropped).
+#[allow(clippy::too_many_arguments)]
+fn pop_group<T: Real>(
+    queue: &mut BinaryHeap<Entry>,
+    emitted: &mut [T],
+    pkey: &mut [u64],
+    base: usize,
+    limit: u64,
+    ctx: (&SharedDistances, &[T], T),
+    out: &mut Popped<T>,
+) {
+    let (dist, vscale, tol) = ctx;
+    while let Some(&e) = queue.peek() {
+        if e.key > limit {
+            break;
+        }
+        queue.pop();
+        let v = e.vertex() as usize;
+        let i = v - base;
+        if e.kind() == KIND_EMIT {
+            let d = dist.get::<T>(e.vertex());
+            if key_of(d) == e.key && d < emitted[i] - tol * vscale[v] {
+                emitted[i] = d;
+                out.emits.push((e.vertex(), d));
+            }
+        } else if pkey[i] == e.key {
+            pkey[i] = u64::MAX;
+            out.batches.push(e.vertex());
+        }
     }
 }
 
@@ -570,10 +652,11 @@ struct Inserter<'s, T> {
     next_id: &'s mut [u32],
     /// The pools of the insertion groups of the range.
     pools: &'s mut [Vec<Vec<Window<T>>>],
+    /// The queues of the insertion groups of the range, which receive the entries of the
+    /// vertices whose smallest pending key dropped.
+    queues: &'s mut [BinaryHeap<Entry>],
     base: usize,
     group_size: usize,
-    /// Queue entries for the vertices whose smallest pending key dropped.
-    entries: Vec<Entry>,
     inserted: usize,
     pruned: usize,
 }
@@ -584,6 +667,7 @@ impl<'s, T: Real> Inserter<'s, T> {
         pkey: &'s mut [u64],
         next_id: &'s mut [u32],
         pools: &'s mut [Vec<Vec<Window<T>>>],
+        queues: &'s mut [BinaryHeap<Entry>],
         base: usize,
         group_size: usize,
     ) -> Self {
@@ -592,9 +676,9 @@ impl<'s, T: Real> Inserter<'s, T> {
             pkey,
             next_id,
             pools,
+            queues,
             base,
             group_size,
-            entries: Vec::new(),
             inserted: 0,
             pruned: 0,
         }
@@ -603,17 +687,18 @@ impl<'s, T: Real> Inserter<'s, T> {
     /// Trims `w` by its edge's endpoints and appends it to the pending windows of `c`.
     #[inline]
     fn insert(&mut self, ctx: &Context<'_, T>, c: u32, mut w: Window<T>) {
-        if !admit(ctx, &mut w) {
+        let Some(min) = admit(ctx, &mut w) else {
             self.pruned += 1;
             return;
-        }
+        };
         let i = c as usize - self.base;
         w.id = self.next_id[i];
         self.next_id[i] = self.next_id[i].wrapping_add(1);
-        let key = key_of(w.min_dist());
+        let key = key_of(min);
         let list = &mut self.pending[i];
+        let group = i / self.group_size;
         if list.capacity() == 0 {
-            let pool = &mut self.pools[i / self.group_size];
+            let pool = &mut self.pools[group];
             *list = pool
                 .pop()
                 .unwrap_or_else(|| Vec::with_capacity(LIST_CAPACITY));
@@ -622,7 +707,7 @@ impl<'s, T: Real> Inserter<'s, T> {
         self.inserted += 1;
         if key < self.pkey[i] {
             self.pkey[i] = key;
-            self.entries.push(Entry::new(key, c, KIND_BATCH));
+            self.queues[group].push(Entry::new(key, c, KIND_BATCH));
         }
     }
 }
@@ -789,13 +874,14 @@ fn offer<T: Real>(ctx: &Context<'_, T>, w: Window<T>, out: &mut PieceOutput<T>) 
 }
 
 /// The insertion-phase filters of a new window: trimmed by the walks from its edge's
-/// endpoints (whose distances are fixed during the phase) and dropped beyond the cap.
+/// endpoints (whose distances are fixed during the phase) and dropped beyond the cap; its
+/// smallest distance if it is kept.
 #[inline]
-fn admit<T: Real>(ctx: &Context<'_, T>, w: &mut Window<T>) -> bool {
+fn admit<T: Real>(ctx: &Context<'_, T>, w: &mut Window<T>) -> Option<T> {
     let e = ctx.conn.he[w.he as usize];
     let tol = ctx.tol * e.len;
     trim_by_endpoints(w, e.len, ctx.dist.get(e.start), ctx.dist.get(e.end), tol)
-        && w.min_dist() <= ctx.max_distance
+        .filter(|min| *min <= ctx.max_distance)
 }
 
 /// Working memory of the crossings of one piece.
@@ -805,6 +891,10 @@ struct Scratch<T> {
     /// Where each window's ray to the opposite corner crosses its edge, and the distance it
     /// carries there.
     crossings: Vec<(T, T)>,
+    /// Sort keys of the pending windows (see [`order_key`]).
+    keys: Vec<u128>,
+    /// The pending windows in sweep order.
+    sorted: Vec<Window<T>>,
 }
 
 impl<T> Default for Scratch<T> {
@@ -812,8 +902,26 @@ impl<T> Default for Scratch<T> {
         Self {
             active: Vec::new(),
             crossings: Vec::new(),
+            keys: Vec::new(),
+            sorted: Vec::new(),
         }
     }
+}
+
+/// The sweep order of the `i`-th pending window of a vertex as one integer: by half-edge, then
+/// by start point, then by arrival (`i`, which is also the order of the ids). Sorting these
+/// keys moves 16 bytes per window instead of a window, with integer comparisons.
+#[inline(always)]
+fn order_key<T: Real>(w: &Window<T>, i: usize) -> u128 {
+    // The bits of an f64 in an order-preserving form (`+ 0.0` folds -0 into +0, which
+    // compare equal).
+    let bits = (to_f64(w.b0) + 0.0).to_bits();
+    let ordered = if bits >> 63 == 1 {
+        !bits
+    } else {
+        bits | (1 << 63)
+    };
+    ((w.he as u128) << 96) | ((ordered as u128) << 32) | i as u128
 }
 
 /// Pairwise checks of the windows of one half-edge, sorted by start: each is checked
@@ -857,15 +965,23 @@ fn cross_vertex<T: Real>(ctx: &Context<'_, T>, task: &mut Task<'_, T>, out: &mut
     let c = task.vertex;
     let slot0 = conn.vstart[c as usize];
     out.stats.vertex_pops += 1;
-    let ws = &mut task.windows;
-    ws.sort_unstable_by(|a, b| {
-        a.he.cmp(&b.he).then(
-            a.b0.partial_cmp(&b.b0)
-                .unwrap_or(Ordering::Equal)
-                .then(a.id.cmp(&b.id)),
-        )
-    });
     let mut scratch = std::mem::take(&mut out.scratch);
+    scratch.keys.clear();
+    scratch.keys.extend(
+        task.windows
+            .iter()
+            .enumerate()
+            .map(|(i, w)| order_key(w, i)),
+    );
+    scratch.keys.sort_unstable();
+    scratch.sorted.clear();
+    scratch.sorted.extend(
+        scratch
+            .keys
+            .iter()
+            .map(|&k| task.windows[k as u32 as usize]),
+    );
+    let ws = &mut scratch.sorted;
     let crossings = &mut scratch.crossings;
     crossings.clear();
     let mut i = 0;

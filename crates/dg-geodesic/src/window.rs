@@ -61,8 +61,8 @@ impl<T: Real> Window<T> {
         rel * (l + self.sx.abs() + self.sy.abs())
     }
 
-    /// Smallest distance on the interval.
-    #[inline(always)]
+    /// Smallest distance on the interval ([`trim_by_endpoints`] returns it).
+    #[cfg(test)]
     pub fn min_dist(&self) -> T {
         self.dist_at(self.sx.max(self.b0).min(self.b1))
     }
@@ -102,39 +102,89 @@ pub(crate) fn diff_at<T: Real>(a: &Window<T>, b: &Window<T>, x: T) -> T {
     diff_with(a, b, x, ra, rb)
 }
 
+/// `D_b(x) - D_a(x) = k + num / sum` (see [`diff_with`]), kept as a fraction so that its
+/// comparisons with a bound need no division.
+#[derive(Clone, Copy)]
+struct Difference<T> {
+    k: T,
+    num: T,
+    sum: T,
+}
+
+impl<T: Real> Difference<T> {
+    #[inline(always)]
+    fn new(a: &Window<T>, b: &Window<T>, x: T, ra: T, rb: T) -> Self {
+        Self {
+            k: b.sigma - a.sigma,
+            // rb² - ra² = (xb - xa)·(xb + xa) with xb - xa = a.s - b.s.
+            num: (a.sx - b.sx) * ((x - b.sx) + (x - a.sx)) + (a.sy - b.sy) * (-b.sy - a.sy),
+            sum: ra + rb,
+        }
+    }
+
+    /// `diff_with`'s value.
+    #[inline(always)]
+    fn value(&self) -> T {
+        if self.sum > T::zero() {
+            self.k + self.num / self.sum
+        } else {
+            self.k
+        }
+    }
+
+    /// Whether the value exceeds `t`.
+    #[inline(always)]
+    fn above(&self, t: T) -> bool {
+        if self.sum > T::zero() {
+            self.num > (t - self.k) * self.sum
+        } else {
+            self.k > t
+        }
+    }
+
+    /// Whether the value is below `t`.
+    #[inline(always)]
+    fn below(&self, t: T) -> bool {
+        if self.sum > T::zero() {
+            self.num < (t - self.k) * self.sum
+        } else {
+            self.k < t
+        }
+    }
+}
+
 /// [`diff_at`] with the distances `ra = |x - a.s|`, `rb = |x - b.s|` already known.
 #[inline(always)]
 fn diff_with<T: Real>(a: &Window<T>, b: &Window<T>, x: T, ra: T, rb: T) -> T {
-    let sum = ra + rb;
-    // rb² - ra² = (xb - xa)·(xb + xa) with xb - xa = a.s - b.s.
-    let num = (a.sx - b.sx) * ((x - b.sx) + (x - a.sx)) + (a.sy - b.sy) * (-b.sy - a.sy);
-    let dr = if sum > T::zero() {
-        num / sum
-    } else {
-        T::zero()
-    };
-    (b.sigma - a.sigma) + dr
+    Difference::new(a, b, x, ra, rb).value()
 }
 
 /// Trims `w` against the walks from the endpoints of its edge of length `l`, whose
-/// distances are `dp` (start) and `dq` (end); false if nothing is left (or less than the
-/// minimum width).
+/// distances are `dp` (start) and `dq` (end); the smallest distance on what is left
+/// ([`Window::min_dist`]), or `None` if nothing is left (or less than the minimum width).
 ///
 /// `P` beats `x` iff `dp + x < D(x)`, and `D(x) - x` is non-increasing, so `P`'s advantage
 /// is smallest at `b1`; `Q` beats `x` iff `dq + (L - x) < D(x)` and `D(x) + x` is
 /// non-decreasing. The boundary of the beaten end piece solves a linear equation.
 /// (Comparisons with an infinite endpoint distance are false.)
 #[inline]
-pub(crate) fn trim_by_endpoints<T: Real>(w: &mut Window<T>, l: T, dp: T, dq: T, tol: T) -> bool {
+pub(crate) fn trim_by_endpoints<T: Real>(
+    w: &mut Window<T>,
+    l: T,
+    dp: T,
+    dq: T,
+    tol: T,
+) -> Option<T> {
     let d1 = w.dist_at(w.b1);
     if dp + w.b1 < d1 - tol {
-        return false;
+        return None;
     }
     let d0 = w.dist_at(w.b0);
     if dq + (l - w.b0) < d0 - tol {
-        return false;
+        return None;
     }
     let two = two::<T>();
+    let (b0, b1) = (w.b0, w.b1);
     if dp + w.b0 < d0 - tol {
         // dp + x = σ + |x - s|  <=>  x = (|s|² - c²) / (2 (c + sx)), c = dp - σ.
         let c = dp - w.sigma;
@@ -146,7 +196,7 @@ pub(crate) fn trim_by_endpoints<T: Real>(w: &mut Window<T>, l: T, dp: T, dq: T, 
                 w.b0 = x.max(w.b0).min(w.b1);
                 // D(b0) = dp + b0 at the new end.
                 if dq + (l - w.b0) < dp + w.b0 - tol {
-                    return false;
+                    return None;
                 }
             }
         }
@@ -161,12 +211,22 @@ pub(crate) fn trim_by_endpoints<T: Real>(w: &mut Window<T>, l: T, dp: T, dq: T, 
             if y.is_finite() {
                 w.b1 = (l - y).max(w.b0).min(w.b1);
                 if dp + w.b1 < dq + (l - w.b1) - tol {
-                    return false;
+                    return None;
                 }
             }
         }
     }
-    w.b1 - w.b0 > min_width(tol)
+    if w.b1 - w.b0 <= min_width(tol) {
+        return None;
+    }
+    // The end distances already known stand in for `min_dist` (the same values).
+    Some(if w.sx <= w.b0 {
+        if w.b0 == b0 { d0 } else { w.dist_at(w.b0) }
+    } else if w.sx >= w.b1 {
+        if w.b1 == b1 { d1 } else { w.dist_at(w.b1) }
+    } else {
+        w.sigma + w.sy.abs()
+    })
 }
 
 /// Windows narrower than this (relative to the edge tolerance) are dropped.
@@ -245,19 +305,30 @@ fn ties<T: Real>(a: &Window<T>, b: &Window<T>, lo: T, hi: T, ra0: T, rb0: T) -> 
         for _ in 0..if far { 2 } else { 0 } {
             let ra = dist2([x, T::zero()], [a.sx, a.sy]);
             let rb = dist2([x, T::zero()], [b.sx, b.sy]);
-            let f = diff_with(a, b, x, ra, rb);
-            let mut s = T::zero();
-            if rb > T::zero() {
-                s += (x - b.sx) / rb;
+            if !(ra > T::zero() && rb > T::zero()) {
+                break;
             }
-            if ra > T::zero() {
-                s -= (x - a.sx) / ra;
+            // f = k + num / (ra + rb) (see `diff_with`), f' = (x - b.sx) / rb - (x - a.sx) / ra;
+            // the step f / f' with one division.
+            let d = Difference::new(a, b, x, ra, rb);
+            let slope = (x - b.sx) * ra - (x - a.sx) * rb; // f' ra rb
+            let den = d.sum * slope;
+            if den == T::zero() {
+                break;
             }
-            if s.abs() > T::zero() {
-                let nx = x - f / s;
-                if nx.is_finite() {
-                    x = nx.max(lo).min(hi);
-                }
+            let step = (d.k * d.sum + d.num) * ra * rb / den;
+            let nx = x - step;
+            if !nx.is_finite() {
+                break;
+            }
+            x = nx.max(lo).min(hi);
+            // Newton's error after a step δ is at most |f''| δ² / (2 |f'|), and |f''| <=
+            // 1/ra + 1/rb (the curvatures of the two cones along the edge): a second step
+            // below the rounding of x is skipped. (Multiplied out by ra rb.)
+            if step * step * d.sum
+                <= (slope + slope).abs() * dg_core::epsilon::<T>() * (x.abs() + len)
+            {
+                break;
             }
         }
         out[i] = x;
@@ -309,25 +380,39 @@ pub(crate) fn trim_pair<T: Real>(
         return (true, true);
     }
     // diff = D_old - D_new at the ends, without cancellation.
-    let d_lo = diff_with(new, old, lo, ra_lo, rb_lo);
-    let d_hi = diff_with(new, old, hi, ra_hi, rb_hi);
+    let diff_lo = Difference::new(new, old, lo, ra_lo, rb_lo);
+    let diff_hi = Difference::new(new, old, hi, ra_hi, rb_hi);
     // diff' = cos_old - cos_new, where cos = (x - sx) / r is increasing in x for both, so
     // diff' lies in [s_min, s_max] from the end values. If diff is monotone, or its ends are
-    // far enough from 0 for that Lipschitz bound, it keeps the sign of its ends.
-    let cos = |x: T, sx: T, r: T| if r > z { (x - sx) / r } else { z };
-    let s_min = cos(lo, old.sx, rb_lo) - cos(hi, new.sx, ra_hi);
-    let s_max = cos(hi, old.sx, rb_hi) - cos(lo, new.sx, ra_lo);
-    let monotone = s_min > z || s_max < z;
-    let reach = (hi - lo) * s_min.abs().max(s_max.abs()) + tol * two::<T>();
-    let definite = monotone || (d_lo + d_hi).abs() > reach;
-    if definite && d_lo > tol && d_hi > tol {
-        // The new window is shorter on the whole overlap.
-        let alive = !old_pending || cut_ends(old, lo, hi, &[lo, hi], &[true]);
-        return (true, alive);
+    // far enough from 0 for that Lipschitz bound, it keeps the sign of its ends. (The signs
+    // of s_min, s_max are those of cross products; the divisions are left for the rest.)
+    let cross = |x0: T, r0: T, x1: T, r1: T| (x0 - old.sx) * r1 - (x1 - new.sx) * r0;
+    let positive = rb_lo > z && rb_hi > z && ra_lo > z && ra_hi > z;
+    let monotone = positive && (cross(lo, rb_lo, hi, ra_hi) > z || cross(hi, rb_hi, lo, ra_lo) < z);
+    let new_shorter = |w: &mut Window<T>| !old_pending || cut_ends(w, lo, hi, &[lo, hi], &[true]);
+    let old_shorter = |w: &mut Window<T>| cut_ends(w, lo, hi, &[lo, hi], &[true]);
+    if monotone {
+        if diff_lo.above(tol) && diff_hi.above(tol) {
+            return (true, new_shorter(old));
+        }
+        if diff_lo.below(-tol) && diff_hi.below(-tol) {
+            return (old_shorter(new), true);
+        }
     }
-    if definite && d_lo < -tol && d_hi < -tol {
-        // The old window is shorter on the whole overlap.
-        return (cut_ends(new, lo, hi, &[lo, hi], &[true]), true);
+    let (d_lo, d_hi) = (diff_lo.value(), diff_hi.value());
+    if !monotone {
+        let cos = |x: T, sx: T, r: T| if r > z { (x - sx) / r } else { z };
+        let s_min = cos(lo, old.sx, rb_lo) - cos(hi, new.sx, ra_hi);
+        let s_max = cos(hi, old.sx, rb_hi) - cos(lo, new.sx, ra_lo);
+        let reach = (hi - lo) * s_min.abs().max(s_max.abs()) + tol * two::<T>();
+        if s_min > z || s_max < z || (d_lo + d_hi).abs() > reach {
+            if d_lo > tol && d_hi > tol {
+                return (true, new_shorter(old));
+            }
+            if d_lo < -tol && d_hi < -tol {
+                return (old_shorter(new), true);
+            }
+        }
     }
     let (r, nr) = ties(new, old, lo, hi, ra_lo, rb_lo);
     let mut pts = [lo, hi, hi, hi];
@@ -563,12 +648,13 @@ mod tests {
         // A source straight below x = 0.9 at depth 1 with σ = 0: D(0) = √1.81; the start
         // vertex at distance 0.2 beats the window where 0.2 + x < D(x).
         let mut a = w(0.0, 1.0, 0.9, -1.0, 0.0);
-        assert!(trim_by_endpoints(&mut a, 1.0, 0.2, f64::INFINITY, 1e-10));
+        let min = trim_by_endpoints(&mut a, 1.0, 0.2, f64::INFINITY, 1e-10);
+        assert_eq!(min, Some(a.min_dist()));
         assert!((0.2 + a.b0 - a.dist_at(a.b0)).abs() < 1e-14);
         assert_eq!(a.b1, 1.0);
         // Both ends close: nothing is left.
         let mut b = w(0.0, 1.0, 0.5, -1.0, 0.0);
-        assert!(!trim_by_endpoints(&mut b, 1.0, 0.0, 0.0, 1e-10));
+        assert!(trim_by_endpoints(&mut b, 1.0, 0.0, 0.0, 1e-10).is_none());
     }
 
     #[test]
