@@ -295,7 +295,8 @@ impl<'a, T: Real> Run<'a, T> {
             keep: options.keep_windows(),
             parallelism: options.parallelism(),
             band: BAND * to_f64(conn.mean_length),
-            group_size: nv.div_ceil(INSERT_GROUPS).max(1),
+            // A power of two: the group of a vertex is a shift of its id.
+            group_size: nv.div_ceil(INSERT_GROUPS).max(1).next_power_of_two(),
             dist: SharedDistances::new(nv),
             emitted: vec![inf; nv],
             queued: vec![u64::MAX; nv],
@@ -696,7 +697,7 @@ impl<'s, T: Real> Inserter<'s, T> {
         self.next_id[i] = self.next_id[i].wrapping_add(1);
         let key = key_of(min);
         let list = &mut self.pending[i];
-        let group = i / self.group_size;
+        let group = i >> self.group_size.trailing_zeros();
         if list.capacity() == 0 {
             let pool = &mut self.pools[group];
             *list = pool
@@ -724,8 +725,9 @@ fn add_stats(total: &mut GeodesicStats, part: &GeodesicStats) {
 /// order within a group is kept).
 fn group_children<T: Copy>(out: &mut PieceOutput<T>, group_size: usize) {
     let mut start = [0u32; INSERT_GROUPS + 1];
+    let shift = group_size.trailing_zeros();
     for &(c, _) in &out.children {
-        start[c as usize / group_size + 1] += 1;
+        start[(c as usize >> shift) + 1] += 1;
     }
     for g in 0..INSERT_GROUPS {
         start[g + 1] += start[g];
@@ -735,7 +737,7 @@ fn group_children<T: Copy>(out: &mut PieceOutput<T>, group_size: usize) {
     out.order.clear();
     out.order.resize(out.children.len(), 0);
     for (k, &(c, _)) in out.children.iter().enumerate() {
-        let g = c as usize / group_size;
+        let g = c as usize >> shift;
         out.order[cursor[g] as usize] = k as u32;
         cursor[g] += 1;
     }
@@ -853,6 +855,7 @@ fn emit_point<T: Real>(
 
 /// A new window: its rays that reach an end of its edge lower that end's distance; then it
 /// waits for the insertion phase (unless its edge is degenerate).
+#[inline(always)]
 fn offer<T: Real>(ctx: &Context<'_, T>, w: Window<T>, out: &mut PieceOutput<T>) {
     let e = ctx.conn.he[w.he as usize];
     let l = e.len;
@@ -934,7 +937,17 @@ fn sweep<T: Real>(ws: &mut [Window<T>], tol: T, active: &mut Vec<usize>) -> usiz
     for i in 0..ws.len() {
         let (done, rest) = ws.split_at_mut(i);
         let w = &mut rest[0];
-        active.retain(|&j| done[j].he != NONE && done[j].b1 > w.b0 + tol);
+        // (The survivors that still reach past the new start; a plain loop, cheaper than
+        // `retain` for these short lists.)
+        let mut kept = 0;
+        for n in 0..active.len() {
+            let j = active[n];
+            if done[j].he != NONE && done[j].b1 > w.b0 + tol {
+                active[kept] = j;
+                kept += 1;
+            }
+        }
+        active.truncate(kept);
         for &j in active.iter() {
             let o = &mut done[j];
             if o.he == NONE || !(o.b1 > w.b0 + tol && o.b0 < w.b1 - tol) {
@@ -1054,36 +1067,64 @@ fn propagate<T: Real>(
         hi = hi.min(z);
         lo = lo.max(z);
     }
-    let sides = [
-        (
+    // (A side whose interval is empty is skipped before its edge is read.)
+    if w.b0 <= hi {
+        let exit = Frames::<T>::prev(h);
+        cross_side(
+            ctx,
+            w,
+            face,
             Side::Start,
-            Frames::<T>::prev(h),
+            exit,
             e.dir_prev,
-            w.b0,
-            hi,
-            e.start,
-            e.opp,
-        ),
-        (
+            xc,
+            [w.b0, hi],
+            [e.start, e.opp],
+            out,
+        );
+    }
+    if lo <= w.b1 {
+        let exit = Frames::<T>::next(h);
+        cross_side(
+            ctx,
+            w,
+            face,
             Side::End,
-            Frames::<T>::next(h),
+            exit,
             e.dir_next,
-            lo,
-            w.b1,
-            e.opp,
-            e.end,
-        ),
-    ];
-    for (side, exit, dir, lo, hi, p, q) in sides {
-        let exit_edge = conn.he[exit as usize];
-        if exit_edge.tiny {
-            // Through a degenerate edge: its endpoints' pseudo-sources stand in.
-            continue;
-        }
-        if let Some([b0, b1, sx, sy]) = child(w, face, side, exit_edge.len, dir, xc, lo, hi) {
-            let c = Window::new(exit_edge.twin, b0, b1, sx, sy, w.sigma);
-            finish_child(ctx, c, p, q, exit_edge.len, out);
-        }
+            xc,
+            [lo, w.b1],
+            [e.opp, e.end],
+            out,
+        );
+    }
+}
+
+/// The child of `w` through the edge `exit` of its face on `side`, for the rays entering at
+/// `range`; `ends` are the endpoints of the child's edge (in the child's orientation).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn cross_side<T: Real>(
+    ctx: &Context<'_, T>,
+    w: &Window<T>,
+    face: Face<T>,
+    side: Side,
+    exit: u32,
+    dir: [T; 2],
+    xc: T,
+    range: [T; 2],
+    ends: [u32; 2],
+    out: &mut PieceOutput<T>,
+) {
+    let exit_edge = ctx.conn.he[exit as usize];
+    if exit_edge.tiny {
+        // Through a degenerate edge: its endpoints' pseudo-sources stand in.
+        return;
+    }
+    let [lo, hi] = range;
+    if let Some([b0, b1, sx, sy]) = child(w, face, side, exit_edge.len, dir, xc, lo, hi) {
+        let c = Window::new(exit_edge.twin, b0, b1, sx, sy, w.sigma);
+        finish_child(ctx, c, ends[0], ends[1], exit_edge.len, out);
     }
 }
 

@@ -364,21 +364,6 @@ pub(crate) fn trim_pair<T: Real>(
         dist2([lo, z], [old.sx, old.sy]),
         dist2([hi, z], [old.sx, old.sy]),
     );
-    // Cheap rejection: the cone maximum on an interval is at an end; the minimum is at the
-    // foot of the source, or at an end.
-    let lower = |w: &Window<T>, r_lo: T, r_hi: T| {
-        if w.sx > lo && w.sx < hi {
-            w.sigma - w.sy
-        } else {
-            w.sigma + r_lo.min(r_hi)
-        }
-    };
-    let (n_max, o_max) = (new.sigma + ra_lo.max(ra_hi), old.sigma + rb_lo.max(rb_hi));
-    let old_can_beat = lower(old, rb_lo, rb_hi) < n_max + tie;
-    let new_can_beat = old_pending && lower(new, ra_lo, ra_hi) < o_max - tol;
-    if !old_can_beat && !new_can_beat {
-        return (true, true);
-    }
     // diff = D_old - D_new at the ends, without cancellation.
     let diff_lo = Difference::new(new, old, lo, ra_lo, rb_lo);
     let diff_hi = Difference::new(new, old, hi, ra_hi, rb_hi);
@@ -413,6 +398,22 @@ pub(crate) fn trim_pair<T: Real>(
                 return (old_shorter(new), true);
             }
         }
+    }
+    // Whether either can be shorter anywhere at all: the cone maximum on an interval is at
+    // an end; the minimum is at the foot of the source, or at an end. (Only the split
+    // below needs it: a definite sign above already implies it.)
+    let lower = |w: &Window<T>, r_lo: T, r_hi: T| {
+        if w.sx > lo && w.sx < hi {
+            w.sigma - w.sy
+        } else {
+            w.sigma + r_lo.min(r_hi)
+        }
+    };
+    let (n_max, o_max) = (new.sigma + ra_lo.max(ra_hi), old.sigma + rb_lo.max(rb_hi));
+    let old_can_beat = lower(old, rb_lo, rb_hi) < n_max + tie;
+    let new_can_beat = old_pending && lower(new, ra_lo, ra_hi) < o_max - tol;
+    if !old_can_beat && !new_can_beat {
+        return (true, true);
     }
     let (r, nr) = ties(new, old, lo, hi, ra_lo, rb_lo);
     let mut pts = [lo, hi, hi, hi];
