@@ -49,7 +49,8 @@ const LIST_CAPACITY: usize = 8;
 /// New windows of a round below which they are inserted on the calling thread.
 const MIN_PARALLEL_INSERTS: usize = 256;
 
-/// Ranges of vertex ids inserted into in parallel.
+/// Ranges of vertex ids inserted into in parallel (at most 64: a round marks the groups it
+/// pops in one `u64`).
 const INSERT_GROUPS: usize = 64;
 
 /// The best ray to the opposite corner of a half-edge so far.
@@ -270,7 +271,7 @@ pub(crate) struct Run<'a, T> {
     pools: Vec<Vec<Vec<Window<T>>>>,
     /// The queue, one heap per insertion group (each pushed to by its own inserter; a round
     /// pops all of them, in parallel when they are large).
-    queues: Vec<BinaryHeap<Entry>>,
+    queues: Vec<GroupQueue>,
     /// What each group popped for the next round (buffers kept from round to round).
     popped: Vec<Popped<T>>,
     /// The entries popped for the next round: emissions `(v, σ)` and crossings.
@@ -312,7 +313,7 @@ impl<'a, T: Real> Run<'a, T> {
                 conn.vout.len()
             ],
             pools: (0..INSERT_GROUPS).map(|_| Vec::new()).collect(),
-            queues: (0..INSERT_GROUPS).map(|_| BinaryHeap::new()).collect(),
+            queues: (0..INSERT_GROUPS).map(|_| GroupQueue::default()).collect(),
             popped: (0..INSERT_GROUPS).map(|_| Popped::default()).collect(),
             emits: Vec::new(),
             batches: Vec::new(),
@@ -358,14 +359,9 @@ impl<'a, T: Real> Run<'a, T> {
         self.emits.extend(emit.iter().map(|&v| (v, T::zero())));
         self.round(Some(setup));
         let cap = key_of(self.max_distance);
-        while let Some(top) = self
-            .queues
-            .iter()
-            .filter_map(|q| q.peek())
-            .map(|e| e.key)
-            .min()
-        {
-            if top > cap {
+        loop {
+            let top = self.queues.iter().map(|q| q.top).min().unwrap_or(u64::MAX);
+            if top == u64::MAX || top > cap {
                 break;
             }
             let limit = (f64::from_bits(top) + self.band).to_bits().min(cap);
@@ -393,8 +389,16 @@ impl<'a, T: Real> Run<'a, T> {
     fn pop_round(&mut self, limit: u64) {
         let group_size = self.group_size;
         let ctx = (&self.dist, &self.conn.vscale[..], self.tol);
-        let queued: usize = self.queues.iter().map(|q| q.len()).sum();
-        if self.parallelism.is_parallel() && queued > MIN_PARALLEL_POPS {
+        // The groups with entries due (`INSERT_GROUPS` <= 64 bits).
+        let due = self
+            .queues
+            .iter()
+            .enumerate()
+            .fold(0u64, |m, (g, q)| m | (u64::from(q.top <= limit) << g));
+        let parallel = self.parallelism.is_parallel()
+            && due.count_ones() > 1
+            && self.queues.iter().map(|q| q.heap.len()).sum::<usize>() > MIN_PARALLEL_POPS;
+        if parallel {
             self.queues
                 .par_iter_mut()
                 .zip(self.emitted.par_chunks_mut(group_size))
@@ -405,17 +409,28 @@ impl<'a, T: Real> Run<'a, T> {
                     pop_group(q, emitted, pkey, g * group_size, limit, ctx, out)
                 });
         } else {
-            self.queues
-                .iter_mut()
-                .zip(self.emitted.chunks_mut(group_size))
-                .zip(self.pkey.chunks_mut(group_size))
-                .zip(self.popped.iter_mut())
-                .enumerate()
-                .for_each(|(g, (((q, emitted), pkey), out))| {
-                    pop_group(q, emitted, pkey, g * group_size, limit, ctx, out)
-                });
+            let nv = self.emitted.len();
+            let mut rest = due;
+            while rest != 0 {
+                let g = rest.trailing_zeros() as usize;
+                rest &= rest - 1;
+                let r = (g * group_size).min(nv)..((g + 1) * group_size).min(nv);
+                pop_group(
+                    &mut self.queues[g],
+                    &mut self.emitted[r.clone()],
+                    &mut self.pkey[r],
+                    g * group_size,
+                    limit,
+                    ctx,
+                    &mut self.popped[g],
+                );
+            }
         }
-        for out in self.popped.iter_mut() {
+        let mut rest = due;
+        while rest != 0 {
+            let g = rest.trailing_zeros() as usize;
+            rest &= rest - 1;
+            let out = &mut self.popped[g];
             self.emits.append(&mut out.emits);
             self.batches.append(&mut out.batches);
         }
@@ -595,6 +610,30 @@ impl<'a, T: Real> Run<'a, T> {
     }
 }
 
+/// The queue of one insertion group and its smallest key (`u64::MAX`: empty), which a
+/// round reads without touching the heap.
+struct GroupQueue {
+    heap: BinaryHeap<Entry>,
+    top: u64,
+}
+
+impl Default for GroupQueue {
+    fn default() -> Self {
+        Self {
+            heap: BinaryHeap::new(),
+            top: u64::MAX,
+        }
+    }
+}
+
+impl GroupQueue {
+    #[inline(always)]
+    fn push(&mut self, e: Entry) {
+        self.top = self.top.min(e.key);
+        self.heap.push(e);
+    }
+}
+
 /// What one insertion group pops for a round.
 struct Popped<T> {
     emits: Vec<(u32, T)>,
@@ -617,7 +656,7 @@ const MIN_PARALLEL_POPS: usize = 4096;
 /// emissions still due and the crossings still pending (stale entries are dropped).
 #[allow(clippy::too_many_arguments)]
 fn pop_group<T: Real>(
-    queue: &mut BinaryHeap<Entry>,
+    queue: &mut GroupQueue,
     emitted: &mut [T],
     pkey: &mut [u64],
     base: usize,
@@ -625,12 +664,16 @@ fn pop_group<T: Real>(
     ctx: (&SharedDistances, &[T], T),
     out: &mut Popped<T>,
 ) {
+    if queue.top > limit {
+        return;
+    }
     let (dist, vscale, tol) = ctx;
-    while let Some(&e) = queue.peek() {
+    let heap = &mut queue.heap;
+    while let Some(&e) = heap.peek() {
         if e.key > limit {
             break;
         }
-        queue.pop();
+        heap.pop();
         let v = e.vertex() as usize;
         let i = v - base;
         if e.kind() == KIND_EMIT {
@@ -644,6 +687,7 @@ fn pop_group<T: Real>(
             out.batches.push(e.vertex());
         }
     }
+    queue.top = heap.peek().map_or(u64::MAX, |e| e.key);
 }
 
 /// Inserts new windows into the pending lists of a range of vertices (from `base`).
@@ -655,7 +699,7 @@ struct Inserter<'s, T> {
     pools: &'s mut [Vec<Vec<Window<T>>>],
     /// The queues of the insertion groups of the range, which receive the entries of the
     /// vertices whose smallest pending key dropped.
-    queues: &'s mut [BinaryHeap<Entry>],
+    queues: &'s mut [GroupQueue],
     base: usize,
     group_size: usize,
     inserted: usize,
@@ -668,7 +712,7 @@ impl<'s, T: Real> Inserter<'s, T> {
         pkey: &'s mut [u64],
         next_id: &'s mut [u32],
         pools: &'s mut [Vec<Vec<Window<T>>>],
-        queues: &'s mut [BinaryHeap<Entry>],
+        queues: &'s mut [GroupQueue],
         base: usize,
         group_size: usize,
     ) -> Self {
