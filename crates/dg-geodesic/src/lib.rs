@@ -63,7 +63,9 @@
 //! a mean edge length of the smallest key is taken at once; the popped vertices cross their
 //! windows in parallel (each task owns its vertex's pending windows and best rays), then the
 //! new windows are trimmed by their edges' endpoint distances and inserted, in parallel over
-//! ranges of vertex ids. Vertex distances only decrease (an atomic minimum), every decision
+//! ranges of vertex ids; each range keeps its own queue, and the next round pops the ranges
+//! whose smallest key is due (in parallel for a large front) and merges what they pop in the
+//! order of a single queue. Vertex distances only decrease (an atomic minimum), every decision
 //! reads values fixed for its phase, and results are merged in task order, so the distances,
 //! windows and statistics are the same bit for bit on any number of threads and with
 //! [`dg_core::Parallelism::Sequential`] ([`GeodesicOptions::with_parallelism`]). The label-
