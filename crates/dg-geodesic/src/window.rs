@@ -266,7 +266,8 @@ fn ties<T: Real>(a: &Window<T>, b: &Window<T>, lo: T, hi: T, ra0: T, rb0: T) -> 
     let mut n = 0;
     let len = hi - lo;
     let mut push = |t: T| {
-        if t.is_finite() && t > T::zero() && t < len && n < 2 {
+        // (The comparisons are false for NaN and the infinities.)
+        if t > T::zero() && t < len && n < 2 {
             roots[n] = t;
             n += 1;
         }
