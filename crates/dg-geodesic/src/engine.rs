@@ -10,7 +10,9 @@
 //!    phase at the same values whatever the order of the writes;
 //! 2. *inserts* (in parallel, one task per range of vertex ids): each new window is trimmed by
 //!    the distances of its edge's endpoints, now fixed for the phase, and appended to the
-//!    pending windows of the vertex opposite its edge.
+//!    pending windows of the vertex opposite its edge; the range's own queue receives the
+//!    vertex's entry when its smallest pending key drops. The next round pops the ranges
+//!    whose smallest key is due and merges them in the order of one global queue.
 //!
 //! Every decision reads state fixed at the start of its phase and writes state only its task
 //! owns, and the outputs are merged in task order, so the result does not depend on the
@@ -49,7 +51,8 @@ const LIST_CAPACITY: usize = 8;
 /// New windows of a round below which they are inserted on the calling thread.
 const MIN_PARALLEL_INSERTS: usize = 256;
 
-/// Ranges of vertex ids inserted into in parallel.
+/// Ranges of vertex ids inserted into in parallel (at most 64: a round marks the groups it
+/// pops in one `u64`).
 const INSERT_GROUPS: usize = 64;
 
 /// The best ray to the opposite corner of a half-edge so far.
@@ -268,13 +271,16 @@ pub(crate) struct Run<'a, T> {
     barrier: Vec<Barrier<T>>,
     /// Emptied window lists for reuse, per insertion group.
     pools: Vec<Vec<Vec<Window<T>>>>,
-    heap: BinaryHeap<Entry>,
+    /// The queue, one heap per insertion group (each pushed to by its own inserter; a round
+    /// pops all of them, in parallel when they are large).
+    queues: Vec<GroupQueue>,
+    /// What each group popped for the next round (buffers kept from round to round).
+    popped: Vec<Popped<T>>,
     /// The entries popped for the next round: emissions `(v, σ)` and crossings.
     emits: Vec<(u32, T)>,
     batches: Vec<u32>,
     /// Buffers kept from round to round.
     spare: Vec<PieceOutput<T>>,
-    entries: Vec<Entry>,
     stats: GeodesicStats,
     alive: usize,
     kept: Vec<Window<T>>,
@@ -292,7 +298,8 @@ impl<'a, T: Real> Run<'a, T> {
             keep: options.keep_windows(),
             parallelism: options.parallelism(),
             band: BAND * to_f64(conn.mean_length),
-            group_size: nv.div_ceil(INSERT_GROUPS).max(1),
+            // A power of two: the group of a vertex is a shift of its id.
+            group_size: nv.div_ceil(INSERT_GROUPS).max(1).next_power_of_two(),
             dist: SharedDistances::new(nv),
             emitted: vec![inf; nv],
             queued: vec![u64::MAX; nv],
@@ -308,11 +315,11 @@ impl<'a, T: Real> Run<'a, T> {
                 conn.vout.len()
             ],
             pools: (0..INSERT_GROUPS).map(|_| Vec::new()).collect(),
-            heap: BinaryHeap::new(),
+            queues: (0..INSERT_GROUPS).map(|_| GroupQueue::default()).collect(),
+            popped: (0..INSERT_GROUPS).map(|_| Popped::default()).collect(),
             emits: Vec::new(),
             batches: Vec::new(),
             spare: Vec::new(),
-            entries: Vec::new(),
             stats: GeodesicStats::default(),
             alive: 0,
             kept: Vec::new(),
@@ -354,28 +361,13 @@ impl<'a, T: Real> Run<'a, T> {
         self.emits.extend(emit.iter().map(|&v| (v, T::zero())));
         self.round(Some(setup));
         let cap = key_of(self.max_distance);
-        while let Some(top) = self.heap.peek() {
-            if top.key > cap {
+        loop {
+            let top = self.queues.iter().map(|q| q.top).min().unwrap_or(u64::MAX);
+            if top == u64::MAX || top > cap {
                 break;
             }
-            let limit = (f64::from_bits(top.key) + self.band).to_bits().min(cap);
-            while let Some(&e) = self.heap.peek() {
-                if e.key > limit {
-                    break;
-                }
-                self.heap.pop();
-                let v = e.vertex() as usize;
-                if e.kind() == KIND_EMIT {
-                    let d = self.dist.get::<T>(e.vertex());
-                    if key_of(d) == e.key && d < self.emitted[v] - self.tol * self.conn.vscale[v] {
-                        self.emitted[v] = d;
-                        self.emits.push((e.vertex(), d));
-                    }
-                } else if self.pkey[v] == e.key {
-                    self.pkey[v] = u64::MAX;
-                    self.batches.push(e.vertex());
-                }
-            }
+            let limit = (f64::from_bits(top) + self.band).to_bits().min(cap);
+            self.pop_round(limit);
             self.round(None);
         }
         let inf = lit::<T>(f64::INFINITY);
@@ -392,6 +384,59 @@ impl<'a, T: Real> Run<'a, T> {
             kept: self.kept,
             points: self.points,
         }
+    }
+
+    /// Pops the entries up to `limit` of every queue into `self.emits` and `self.batches`,
+    /// in the order of one global queue: emissions by `(key, vertex)`, crossings by vertex.
+    fn pop_round(&mut self, limit: u64) {
+        let group_size = self.group_size;
+        let ctx = (&self.dist, &self.conn.vscale[..], self.tol);
+        // The groups with entries due (`INSERT_GROUPS` <= 64 bits).
+        let due = self
+            .queues
+            .iter()
+            .enumerate()
+            .fold(0u64, |m, (g, q)| m | (u64::from(q.top <= limit) << g));
+        let parallel = self.parallelism.is_parallel()
+            && due.count_ones() > 1
+            && self.queues.iter().map(|q| q.heap.len()).sum::<usize>() > MIN_PARALLEL_POPS;
+        if parallel {
+            self.queues
+                .par_iter_mut()
+                .zip(self.emitted.par_chunks_mut(group_size))
+                .zip(self.pkey.par_chunks_mut(group_size))
+                .zip(self.popped.par_iter_mut())
+                .enumerate()
+                .for_each(|(g, (((q, emitted), pkey), out))| {
+                    pop_group(q, emitted, pkey, g * group_size, limit, ctx, out)
+                });
+        } else {
+            let nv = self.emitted.len();
+            let mut rest = due;
+            while rest != 0 {
+                let g = rest.trailing_zeros() as usize;
+                rest &= rest - 1;
+                let r = (g * group_size).min(nv)..((g + 1) * group_size).min(nv);
+                pop_group(
+                    &mut self.queues[g],
+                    &mut self.emitted[r.clone()],
+                    &mut self.pkey[r],
+                    g * group_size,
+                    limit,
+                    ctx,
+                    &mut self.popped[g],
+                );
+            }
+        }
+        let mut rest = due;
+        while rest != 0 {
+            let g = rest.trailing_zeros() as usize;
+            rest &= rest - 1;
+            let out = &mut self.popped[g];
+            self.emits.append(&mut out.emits);
+            self.batches.append(&mut out.batches);
+        }
+        self.emits.sort_unstable_by_key(|&(v, d)| (key_of(d), v));
     }
 
     /// One round: the crossing phase over the popped vertices (`self.emits`: emit with `σ`;
@@ -492,7 +537,7 @@ impl<'a, T: Real> Run<'a, T> {
                     && self.queued[vi] != key
                 {
                     self.queued[vi] = key;
-                    self.heap.push(Entry::new(key, v, KIND_EMIT));
+                    self.queues[vi / group_size].push(Entry::new(key, v, KIND_EMIT));
                 }
             }
             add_stats(&mut self.stats, &piece.stats);
@@ -516,10 +561,18 @@ impl<'a, T: Real> Run<'a, T> {
                 .zip(self.pkey.par_chunks_mut(group_size))
                 .zip(self.next_id.par_chunks_mut(group_size))
                 .zip(self.pools.par_chunks_mut(1))
+                .zip(self.queues.par_chunks_mut(1))
                 .enumerate()
-                .map(|(g, (((pending, pkey), next_id), pools))| {
-                    let mut inserter =
-                        Inserter::new(pending, pkey, next_id, pools, g * group_size, group_size);
+                .map(|(g, ((((pending, pkey), next_id), pools), queues))| {
+                    let mut inserter = Inserter::new(
+                        pending,
+                        pkey,
+                        next_id,
+                        pools,
+                        queues,
+                        g * group_size,
+                        group_size,
+                    );
                     for piece in pieces {
                         let r = piece.group_start[g] as usize..piece.group_start[g + 1] as usize;
                         for &k in &piece.order[r] {
@@ -536,10 +589,10 @@ impl<'a, T: Real> Run<'a, T> {
                 &mut self.pkey,
                 &mut self.next_id,
                 &mut self.pools,
+                &mut self.queues,
                 0,
                 group_size,
             );
-            inserter.entries = std::mem::take(&mut self.entries);
             for piece in &pieces {
                 for &(c, w) in &piece.children {
                     inserter.insert(&ctx, c, w);
@@ -548,12 +601,8 @@ impl<'a, T: Real> Run<'a, T> {
             vec![inserter]
         };
         for inserter in inserters {
-            self.heap.extend(inserter.entries.iter().copied());
             self.alive += inserter.inserted;
             self.stats.windows_pruned += inserter.pruned;
-            let mut entries = inserter.entries;
-            entries.clear();
-            self.entries = entries;
         }
         for mut piece in pieces {
             piece.clear();
@@ -563,6 +612,86 @@ impl<'a, T: Real> Run<'a, T> {
     }
 }
 
+/// The queue of one insertion group and its smallest key (`u64::MAX`: empty), which a
+/// round reads without touching the heap.
+struct GroupQueue {
+    heap: BinaryHeap<Entry>,
+    top: u64,
+}
+
+impl Default for GroupQueue {
+    fn default() -> Self {
+        Self {
+            heap: BinaryHeap::new(),
+            top: u64::MAX,
+        }
+    }
+}
+
+impl GroupQueue {
+    #[inline(always)]
+    fn push(&mut self, e: Entry) {
+        self.top = self.top.min(e.key);
+        self.heap.push(e);
+    }
+}
+
+/// What one insertion group pops for a round.
+struct Popped<T> {
+    emits: Vec<(u32, T)>,
+    batches: Vec<u32>,
+}
+
+impl<T> Default for Popped<T> {
+    fn default() -> Self {
+        Self {
+            emits: Vec::new(),
+            batches: Vec::new(),
+        }
+    }
+}
+
+/// Queue entries below which a round's queues are popped on the calling thread.
+const MIN_PARALLEL_POPS: usize = 4096;
+
+/// Pops the entries up to `limit` of one group's queue (vertices from `base`): the
+/// emissions still due and the crossings still pending (stale entries are dropped).
+#[allow(clippy::too_many_arguments)]
+fn pop_group<T: Real>(
+    queue: &mut GroupQueue,
+    emitted: &mut [T],
+    pkey: &mut [u64],
+    base: usize,
+    limit: u64,
+    ctx: (&SharedDistances, &[T], T),
+    out: &mut Popped<T>,
+) {
+    if queue.top > limit {
+        return;
+    }
+    let (dist, vscale, tol) = ctx;
+    let heap = &mut queue.heap;
+    while let Some(&e) = heap.peek() {
+        if e.key > limit {
+            break;
+        }
+        heap.pop();
+        let v = e.vertex() as usize;
+        let i = v - base;
+        if e.kind() == KIND_EMIT {
+            let d = dist.get::<T>(e.vertex());
+            if key_of(d) == e.key && d < emitted[i] - tol * vscale[v] {
+                emitted[i] = d;
+                out.emits.push((e.vertex(), d));
+            }
+        } else if pkey[i] == e.key {
+            pkey[i] = u64::MAX;
+            out.batches.push(e.vertex());
+        }
+    }
+    queue.top = heap.peek().map_or(u64::MAX, |e| e.key);
+}
+
 /// Inserts new windows into the pending lists of a range of vertices (from `base`).
 struct Inserter<'s, T> {
     pending: &'s mut [Vec<Window<T>>],
@@ -570,10 +699,11 @@ struct Inserter<'s, T> {
     next_id: &'s mut [u32],
     /// The pools of the insertion groups of the range.
     pools: &'s mut [Vec<Vec<Window<T>>>],
+    /// The queues of the insertion groups of the range, which receive the entries of the
+    /// vertices whose smallest pending key dropped.
+    queues: &'s mut [GroupQueue],
     base: usize,
     group_size: usize,
-    /// Queue entries for the vertices whose smallest pending key dropped.
-    entries: Vec<Entry>,
     inserted: usize,
     pruned: usize,
 }
@@ -584,6 +714,7 @@ impl<'s, T: Real> Inserter<'s, T> {
         pkey: &'s mut [u64],
         next_id: &'s mut [u32],
         pools: &'s mut [Vec<Vec<Window<T>>>],
+        queues: &'s mut [GroupQueue],
         base: usize,
         group_size: usize,
     ) -> Self {
@@ -592,9 +723,9 @@ impl<'s, T: Real> Inserter<'s, T> {
             pkey,
             next_id,
             pools,
+            queues,
             base,
             group_size,
-            entries: Vec::new(),
             inserted: 0,
             pruned: 0,
         }
@@ -603,17 +734,18 @@ impl<'s, T: Real> Inserter<'s, T> {
     /// Trims `w` by its edge's endpoints and appends it to the pending windows of `c`.
     #[inline]
     fn insert(&mut self, ctx: &Context<'_, T>, c: u32, mut w: Window<T>) {
-        if !admit(ctx, &mut w) {
+        let Some(min) = admit(ctx, &mut w) else {
             self.pruned += 1;
             return;
-        }
+        };
         let i = c as usize - self.base;
         w.id = self.next_id[i];
         self.next_id[i] = self.next_id[i].wrapping_add(1);
-        let key = key_of(w.min_dist());
+        let key = key_of(min);
         let list = &mut self.pending[i];
+        let group = i >> self.group_size.trailing_zeros();
         if list.capacity() == 0 {
-            let pool = &mut self.pools[i / self.group_size];
+            let pool = &mut self.pools[group];
             *list = pool
                 .pop()
                 .unwrap_or_else(|| Vec::with_capacity(LIST_CAPACITY));
@@ -622,7 +754,7 @@ impl<'s, T: Real> Inserter<'s, T> {
         self.inserted += 1;
         if key < self.pkey[i] {
             self.pkey[i] = key;
-            self.entries.push(Entry::new(key, c, KIND_BATCH));
+            self.queues[group].push(Entry::new(key, c, KIND_BATCH));
         }
     }
 }
@@ -639,8 +771,9 @@ fn add_stats(total: &mut GeodesicStats, part: &GeodesicStats) {
 /// order within a group is kept).
 fn group_children<T: Copy>(out: &mut PieceOutput<T>, group_size: usize) {
     let mut start = [0u32; INSERT_GROUPS + 1];
+    let shift = group_size.trailing_zeros();
     for &(c, _) in &out.children {
-        start[c as usize / group_size + 1] += 1;
+        start[(c as usize >> shift) + 1] += 1;
     }
     for g in 0..INSERT_GROUPS {
         start[g + 1] += start[g];
@@ -650,7 +783,7 @@ fn group_children<T: Copy>(out: &mut PieceOutput<T>, group_size: usize) {
     out.order.clear();
     out.order.resize(out.children.len(), 0);
     for (k, &(c, _)) in out.children.iter().enumerate() {
-        let g = c as usize / group_size;
+        let g = c as usize >> shift;
         out.order[cursor[g] as usize] = k as u32;
         cursor[g] += 1;
     }
@@ -768,6 +901,7 @@ fn emit_point<T: Real>(
 
 /// A new window: its rays that reach an end of its edge lower that end's distance; then it
 /// waits for the insertion phase (unless its edge is degenerate).
+#[inline(always)]
 fn offer<T: Real>(ctx: &Context<'_, T>, w: Window<T>, out: &mut PieceOutput<T>) {
     let e = ctx.conn.he[w.he as usize];
     let l = e.len;
@@ -789,13 +923,14 @@ fn offer<T: Real>(ctx: &Context<'_, T>, w: Window<T>, out: &mut PieceOutput<T>) 
 }
 
 /// The insertion-phase filters of a new window: trimmed by the walks from its edge's
-/// endpoints (whose distances are fixed during the phase) and dropped beyond the cap.
+/// endpoints (whose distances are fixed during the phase) and dropped beyond the cap; its
+/// smallest distance if it is kept.
 #[inline]
-fn admit<T: Real>(ctx: &Context<'_, T>, w: &mut Window<T>) -> bool {
+fn admit<T: Real>(ctx: &Context<'_, T>, w: &mut Window<T>) -> Option<T> {
     let e = ctx.conn.he[w.he as usize];
     let tol = ctx.tol * e.len;
     trim_by_endpoints(w, e.len, ctx.dist.get(e.start), ctx.dist.get(e.end), tol)
-        && w.min_dist() <= ctx.max_distance
+        .filter(|min| *min <= ctx.max_distance)
 }
 
 /// Working memory of the crossings of one piece.
@@ -805,6 +940,10 @@ struct Scratch<T> {
     /// Where each window's ray to the opposite corner crosses its edge, and the distance it
     /// carries there.
     crossings: Vec<(T, T)>,
+    /// Sort keys of the pending windows (see [`order_key`]).
+    keys: Vec<u128>,
+    /// The pending windows in sweep order.
+    sorted: Vec<Window<T>>,
 }
 
 impl<T> Default for Scratch<T> {
@@ -812,8 +951,26 @@ impl<T> Default for Scratch<T> {
         Self {
             active: Vec::new(),
             crossings: Vec::new(),
+            keys: Vec::new(),
+            sorted: Vec::new(),
         }
     }
+}
+
+/// The sweep order of the `i`-th pending window of a vertex as one integer: by half-edge, then
+/// by start point, then by arrival (`i`, which is also the order of the ids). Sorting these
+/// keys moves 16 bytes per window instead of a window, with integer comparisons.
+#[inline(always)]
+fn order_key<T: Real>(w: &Window<T>, i: usize) -> u128 {
+    // The bits of an f64 in an order-preserving form (`+ 0.0` folds -0 into +0, which
+    // compare equal).
+    let bits = (to_f64(w.b0) + 0.0).to_bits();
+    let ordered = if bits >> 63 == 1 {
+        !bits
+    } else {
+        bits | (1 << 63)
+    };
+    ((w.he as u128) << 96) | ((ordered as u128) << 32) | i as u128
 }
 
 /// Pairwise checks of the windows of one half-edge, sorted by start: each is checked
@@ -826,7 +983,17 @@ fn sweep<T: Real>(ws: &mut [Window<T>], tol: T, active: &mut Vec<usize>) -> usiz
     for i in 0..ws.len() {
         let (done, rest) = ws.split_at_mut(i);
         let w = &mut rest[0];
-        active.retain(|&j| done[j].he != NONE && done[j].b1 > w.b0 + tol);
+        // (The survivors that still reach past the new start; a plain loop, cheaper than
+        // `retain` for these short lists.)
+        let mut kept = 0;
+        for n in 0..active.len() {
+            let j = active[n];
+            if done[j].he != NONE && done[j].b1 > w.b0 + tol {
+                active[kept] = j;
+                kept += 1;
+            }
+        }
+        active.truncate(kept);
         for &j in active.iter() {
             let o = &mut done[j];
             if o.he == NONE || !(o.b1 > w.b0 + tol && o.b0 < w.b1 - tol) {
@@ -857,15 +1024,23 @@ fn cross_vertex<T: Real>(ctx: &Context<'_, T>, task: &mut Task<'_, T>, out: &mut
     let c = task.vertex;
     let slot0 = conn.vstart[c as usize];
     out.stats.vertex_pops += 1;
-    let ws = &mut task.windows;
-    ws.sort_unstable_by(|a, b| {
-        a.he.cmp(&b.he).then(
-            a.b0.partial_cmp(&b.b0)
-                .unwrap_or(Ordering::Equal)
-                .then(a.id.cmp(&b.id)),
-        )
-    });
     let mut scratch = std::mem::take(&mut out.scratch);
+    scratch.keys.clear();
+    scratch.keys.extend(
+        task.windows
+            .iter()
+            .enumerate()
+            .map(|(i, w)| order_key(w, i)),
+    );
+    scratch.keys.sort_unstable();
+    scratch.sorted.clear();
+    scratch.sorted.extend(
+        scratch
+            .keys
+            .iter()
+            .map(|&k| task.windows[k as u32 as usize]),
+    );
+    let ws = &mut scratch.sorted;
     let crossings = &mut scratch.crossings;
     crossings.clear();
     let mut i = 0;
@@ -938,36 +1113,64 @@ fn propagate<T: Real>(
         hi = hi.min(z);
         lo = lo.max(z);
     }
-    let sides = [
-        (
+    // (A side whose interval is empty is skipped before its edge is read.)
+    if w.b0 <= hi {
+        let exit = Frames::<T>::prev(h);
+        cross_side(
+            ctx,
+            w,
+            face,
             Side::Start,
-            Frames::<T>::prev(h),
+            exit,
             e.dir_prev,
-            w.b0,
-            hi,
-            e.start,
-            e.opp,
-        ),
-        (
+            xc,
+            [w.b0, hi],
+            [e.start, e.opp],
+            out,
+        );
+    }
+    if lo <= w.b1 {
+        let exit = Frames::<T>::next(h);
+        cross_side(
+            ctx,
+            w,
+            face,
             Side::End,
-            Frames::<T>::next(h),
+            exit,
             e.dir_next,
-            lo,
-            w.b1,
-            e.opp,
-            e.end,
-        ),
-    ];
-    for (side, exit, dir, lo, hi, p, q) in sides {
-        let exit_edge = conn.he[exit as usize];
-        if exit_edge.tiny {
-            // Through a degenerate edge: its endpoints' pseudo-sources stand in.
-            continue;
-        }
-        if let Some([b0, b1, sx, sy]) = child(w, face, side, exit_edge.len, dir, xc, lo, hi) {
-            let c = Window::new(exit_edge.twin, b0, b1, sx, sy, w.sigma);
-            finish_child(ctx, c, p, q, exit_edge.len, out);
-        }
+            xc,
+            [lo, w.b1],
+            [e.opp, e.end],
+            out,
+        );
+    }
+}
+
+/// The child of `w` through the edge `exit` of its face on `side`, for the rays entering at
+/// `range`; `ends` are the endpoints of the child's edge (in the child's orientation).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn cross_side<T: Real>(
+    ctx: &Context<'_, T>,
+    w: &Window<T>,
+    face: Face<T>,
+    side: Side,
+    exit: u32,
+    dir: [T; 2],
+    xc: T,
+    range: [T; 2],
+    ends: [u32; 2],
+    out: &mut PieceOutput<T>,
+) {
+    let exit_edge = ctx.conn.he[exit as usize];
+    if exit_edge.tiny {
+        // Through a degenerate edge: its endpoints' pseudo-sources stand in.
+        return;
+    }
+    let [lo, hi] = range;
+    if let Some([b0, b1, sx, sy]) = child(w, face, side, exit_edge.len, dir, xc, lo, hi) {
+        let c = Window::new(exit_edge.twin, b0, b1, sx, sy, w.sigma);
+        finish_child(ctx, c, ends[0], ends[1], exit_edge.len, out);
     }
 }
 
