@@ -21,11 +21,20 @@ rm -rf "$venv"
 export CARGO_TARGET_DIR="$PWD/target/python"
 export CARGO_INCREMENTAL=0
 start=$SECONDS
-"$venv/bin/python" -m pip install --verbose ./python pytest scipy numpy > target/ci-pip.log 2>&1 \
+# mypy (its stubtest) and scipy's stubs check the type stubs below; pinned, so that a new mypy
+# release cannot fail or pass CI by itself.
+"$venv/bin/python" -m pip install --verbose ./python pytest scipy numpy \
+    mypy==2.5.0 scipy-stubs==1.17.1.5 > target/ci-pip.log 2>&1 \
     || { tail -50 target/ci-pip.log; exit 1; }
 echo "python/ci.sh: package built and installed in $((SECONDS - start)) s"
 unset CARGO_TARGET_DIR
 # From the repository root: python/nearly_smooth (without the compiled part) is not on the path,
 # so the tests import the installed package.
 "$venv/bin/python" -c "import nearly_smooth, sys; print('nearly_smooth', nearly_smooth.__version__, 'from', nearly_smooth.__file__)"
+# The stubs (nearly_smooth/__init__.pyi) match the installed module: every name, signature and
+# class (stubtest imports the package and compares), and they declare what the results carry
+# (`failed` of the result dicts, `undefined` of the operator matrices): a file that uses them,
+# checked with mypy --strict against the installed package.
+"$venv/bin/python" -m mypy.stubtest nearly_smooth
+"$venv/bin/python" -m mypy --strict --cache-dir target/mypy-cache python/tests/typecheck_results.py
 "$venv/bin/python" -m pytest -p no:cacheprovider -q python/tests

@@ -1,7 +1,7 @@
 """Type stubs of nearly_smooth (the compiled module nearly_smooth._nearly_smooth)."""
 
 import os
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Tuple, final, type_check_only
 
 import numpy as np
 import numpy.typing as npt
@@ -10,16 +10,40 @@ import scipy.sparse
 from ._results import Curvatures as Curvatures
 from ._results import FieldEvaluation as FieldEvaluation
 
+__all__ = [
+    "Curvatures",
+    "DEFAULT_FIT",
+    "FIT_PRESETS",
+    "Field",
+    "FieldEvaluation",
+    "Surface",
+    "__version__",
+    "curvature",
+    "geodesic",
+    "read_mesh",
+]
+
 __version__: str
 #: The fit presets, as the ``dg`` command names them.
 FIT_PRESETS: Tuple[str, ...]
 #: The preset used when ``fit`` is not given (the default of ``dg``: ``"jet4"``).
 DEFAULT_FIT: Optional[str]
 
-FloatArray = npt.NDArray[np.float64]
-IntArray = npt.NDArray[np.int64]
+_FloatArray = npt.NDArray[np.float64]
+_IntArray = npt.NDArray[np.int64]
 
-def read_mesh(path: "str | os.PathLike[str]") -> Tuple[FloatArray, IntArray]:
+@type_check_only
+class OperatorMatrix(scipy.sparse.csr_matrix[np.float64]):
+    """The type of ``Surface.gradient_matrix`` and ``Surface.laplacian_matrix``: at run time a
+    plain ``scipy.sparse.csr_matrix`` with one attribute more (only a type here; import it
+    under ``typing.TYPE_CHECKING``)."""
+
+    #: The vertices whose rows are zero because the operator is undefined there (a vertex
+    #: whose fit failed or that is on no face), int64, increasing. A matrix derived from
+    #: this one (``L.tocsc()``, ``2 * L``) does not have it.
+    undefined: _IntArray
+
+def read_mesh(path: "str | os.PathLike[str]") -> Tuple[_FloatArray, _IntArray]:
     """The file's vertices float64 (n, 3) and triangulated faces int64 (m, 3)."""
 
 def curvature(
@@ -33,17 +57,18 @@ def geodesic(
     F: npt.ArrayLike,
     sources: Optional[npt.ArrayLike] = None,
     source_points: Optional[npt.ArrayLike] = None,
-) -> FloatArray:
+) -> _FloatArray:
     """Exact geodesic distance (n,) from vertices and points (face, a, b); inf if unreachable."""
 
+@final
 class Field:
     """A scalar field fitted on a Surface."""
 
     @property
-    def values(self) -> FloatArray:
+    def values(self) -> _FloatArray:
         """The vertex values (n,)."""
     @property
-    def disagreeing_vertices(self) -> IntArray:
+    def disagreeing_vertices(self) -> _IntArray:
         """Input vertices welded to others with another value (the field takes the mean)."""
     def evaluate(self, faces: npt.ArrayLike, bary: npt.ArrayLike) -> FieldEvaluation:
         """"f", "gradient" (k, 3), "hessian" (k, 3, 3), "hess_min", "hess_max", "laplacian";
@@ -51,17 +76,18 @@ class Field:
     def at_vertices(self) -> FieldEvaluation:
         """The same keys at every vertex."""
 
+@final
 class Surface:
     """A triangle mesh, repaired at construction and fitted once, on first use."""
 
-    def __init__(
-        self,
+    def __new__(
+        cls,
         V: npt.ArrayLike,
         F: npt.ArrayLike,
         *,
         fit: Optional[str] = None,
         method: str = "smooth",
-    ) -> None: ...
+    ) -> "Surface": ...
     @property
     def n_vertices(self) -> int: ...
     @property
@@ -69,7 +95,7 @@ class Surface:
     @property
     def repair_report(self) -> List[str]: ...
     @property
-    def mesh(self) -> Tuple[FloatArray, IntArray]: ...
+    def mesh(self) -> Tuple[_FloatArray, _IntArray]: ...
     def repair_maps(self) -> Dict[str, npt.NDArray[Any]]: ...
     @property
     def fit(self) -> Optional[str]: ...
@@ -86,7 +112,7 @@ class Surface:
         self,
         sources: Optional[npt.ArrayLike] = None,
         source_points: Optional[npt.ArrayLike] = None,
-    ) -> FloatArray:
+    ) -> _FloatArray:
         """Exact geodesic distance (n,)."""
     def geodesic_field(
         self,
@@ -94,10 +120,10 @@ class Surface:
         source_points: Optional[npt.ArrayLike] = None,
     ) -> Field:
         """The geodesic distance as a Field."""
-    def fitting_matrix(self) -> scipy.sparse.csr_matrix:
+    def fitting_matrix(self) -> scipy.sparse.csr_matrix[np.float64]:
         """(c·n, n): vertex values to the c coefficients per vertex."""
-    def gradient_matrix(self) -> scipy.sparse.csr_matrix:
+    def gradient_matrix(self) -> OperatorMatrix:
         """(3n, n): world-space gradient at the vertices. The returned matrix has the attribute
-        ``undefined`` (IntArray): the vertices whose rows are zero (the gradient is undefined)."""
-    def laplacian_matrix(self) -> scipy.sparse.csr_matrix:
+        ``undefined`` (int64): the vertices whose rows are zero (the gradient is undefined)."""
+    def laplacian_matrix(self) -> OperatorMatrix:
         """(n, n): Laplace–Beltrami at the vertices; attribute ``undefined`` as gradient_matrix."""
