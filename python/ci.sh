@@ -35,6 +35,7 @@ unset CARGO_TARGET_DIR
 # class (stubtest imports the package and compares), and they declare what the results carry
 # (`failed` of the result dicts, `undefined` of the operator matrices): a file that uses them,
 # checked with mypy --strict against the installed package.
-"$venv/bin/python" -m mypy.stubtest nearly_smooth
+# (From target/: stubtest leaves a .mypy_cache in the directory it runs in.)
+(cd target && "$venv/bin/python" -m mypy.stubtest nearly_smooth)
 "$venv/bin/python" -m mypy --strict --cache-dir target/mypy-cache python/tests/typecheck_results.py
 "$venv/bin/python" -m pytest -p no:cacheprovider -q python/tests
