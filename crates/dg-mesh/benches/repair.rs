@@ -1,9 +1,14 @@
 //! Repair on the pathological shapes of issue 11: the valence-4000 fan (as a clean mesh and as
 //! an unwelded soup), a convex 300k-gon (strip triangulation) and a non-convex one (refused),
-//! a sphere soup of 1.3M triangles, and the teapot.
+//! a sphere soup of 1.3M triangles, the teapot and the rocker arm unwelded. Group
+//! `repair_one_thread` repeats the cases that weld with `Parallelism::Sequential`, beside
+//! `repair` (the default: the exact weld on the rayon pool).
 
-use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
-use dg_core::Vector3;
+use criterion::measurement::WallTime;
+use criterion::{
+    BatchSize, BenchmarkGroup, BenchmarkId, Criterion, criterion_group, criterion_main,
+};
+use dg_core::{Parallelism, Vector3};
 use dg_mesh::generators;
 use dg_mesh::io::read_polygon_soup;
 use dg_mesh::{PolygonSoup, RepairOptions, repair};
@@ -62,6 +67,9 @@ fn bench_repair(c: &mut Criterion) {
     let teapot = read_polygon_soup::<f64>(dg_testdata::path("real/teapot.obj"))
         .unwrap()
         .soup;
+    let rocker = read_polygon_soup::<f64>(dg_testdata::path("real/rocker-arm.obj"))
+        .unwrap()
+        .soup;
     let cases: Vec<(&str, usize, PolygonSoup<f64>)> = vec![
         ("fan_4000/clean", 4000, fan.clone()),
         ("fan_4000/unwelded", 4000, unwelded(&fan)),
@@ -69,15 +77,38 @@ fn bench_repair(c: &mut Criterion) {
         ("polygon_300k/star_refused", 300_000, polygon(300_000, true)),
         ("sphere_soup", sphere.n_faces(), sphere_soup),
         ("teapot", teapot.n_polygons(), teapot),
+        (
+            "rocker_arm/unwelded",
+            rocker.n_polygons(),
+            unwelded(&rocker),
+        ),
     ];
-    for (name, n, soup) in &cases {
+    let run = |group: &mut BenchmarkGroup<'_, WallTime>,
+               (name, n, soup): &(&str, usize, PolygonSoup<f64>),
+               options: &RepairOptions| {
         group.bench_function(BenchmarkId::new(*name, n), |b| {
             b.iter_batched(
                 || soup.clone(),
-                |s| black_box(repair(s, &options).map(|r| r.mesh.n_faces())),
+                |s| black_box(repair(s, options).map(|r| r.mesh.n_faces())),
                 BatchSize::LargeInput,
             )
         });
+    };
+    for case in &cases {
+        run(&mut group, case, &options);
+    }
+    group.finish();
+    // The cases that weld, on the calling thread.
+    let mut group = c.benchmark_group("repair_one_thread");
+    group
+        .sample_size(10)
+        .measurement_time(Duration::from_secs(5));
+    let one_thread = options.with_parallelism(Parallelism::Sequential);
+    for case in cases
+        .iter()
+        .filter(|c| c.0.contains("unwelded") || c.0 == "sphere_soup" || c.0 == "teapot")
+    {
+        run(&mut group, case, &one_thread);
     }
     group.finish();
 }

@@ -422,6 +422,7 @@ fn encodings_and_line_ends<T: Real>() {
 }
 
 real_tests!(
+    the_parallel_weld_repairs_a_generated_soup_like_one_thread,
     welded_sphere_soup_is_a_closed_unit_sphere,
     a_uv_seam_is_welded_into_the_closed_torus,
     a_flipped_face_is_reoriented_and_points_keep_their_position,
@@ -601,4 +602,97 @@ fn arrays_with_any_index_type_are_validated<T: Real>() {
         TriMesh::try_from_arrays(&p, &[[0i64, 1, 4]]).unwrap_err(),
         MeshError::IndexOutOfRange { index: 4, .. }
     ));
+}
+
+/// The soup with every polygon on its own copies of its corners (what an STL file holds).
+fn unwelded<T: Real>(soup: &PolygonSoup<T>) -> PolygonSoup<T> {
+    let mut positions = Vec::with_capacity(soup.n_corners());
+    let mut polygons = Vec::with_capacity(soup.n_polygons());
+    for poly in soup.polygons() {
+        let first = positions.len() as u32;
+        positions.extend(poly.iter().map(|&i| soup.positions()[i as usize]));
+        polygons.push((first..positions.len() as u32).collect::<Vec<_>>());
+    }
+    let mut out = PolygonSoup::new(positions);
+    for poly in &polygons {
+        out.push_polygon(poly);
+    }
+    out
+}
+
+/// Repairs `soup` on the calling thread and on rayon pools of 1, 2 and 3 threads (more than
+/// the machine may have, on purpose): the same mesh (positions bit for bit), report and maps.
+/// Returns the number of vertices welded.
+fn repairs_alike<T: Real>(what: &str, soup: &PolygonSoup<T>) -> usize {
+    let one_thread = defaults().with_parallelism(dg_core::Parallelism::Sequential);
+    let reference = repair(soup.clone(), &one_thread).unwrap_or_else(|e| panic!("{what}: {e}"));
+    let bits = |mesh: &TriMesh<T>| -> Vec<[u64; 3]> {
+        mesh.positions()
+            .iter()
+            .map(|p| [p.x, p.y, p.z].map(|c| to_f64(c).to_bits()))
+            .collect()
+    };
+    for threads in [1, 2, 3] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        let options = defaults();
+        assert!(options.parallelism.is_parallel());
+        let parallel = pool
+            .install(|| repair(soup.clone(), &options))
+            .unwrap_or_else(|e| panic!("{what}, {threads} threads: {e}"));
+        let context = format!("{what}, {threads} threads");
+        assert_eq!(bits(&parallel.mesh), bits(&reference.mesh), "{context}");
+        assert_eq!(parallel.mesh.faces(), reference.mesh.faces(), "{context}");
+        assert_eq!(parallel.report, reference.report, "{context}");
+        assert_eq!(parallel.maps, reference.maps, "{context}");
+    }
+    reference.report.count(RepairKind::VerticesWelded)
+}
+
+#[test]
+fn the_parallel_weld_repairs_the_real_models_like_one_thread() {
+    // Every file of data/real/ (the eight documented models at least).
+    let mut names: Vec<String> = std::fs::read_dir(dg_testdata::path("real"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert!(names.len() >= 8, "data/real/: {names:?}");
+    for name in names {
+        let relative = format!("real/{name}");
+        let soup = read_polygon_soup::<f64>(dg_testdata::path(&relative))
+            .unwrap()
+            .soup;
+        repairs_alike(&relative, &soup);
+        // Unwelded, every corner is welded to the first copy of its vertex (several chunks of
+        // the parallel weld on the larger models).
+        let apart = unwelded(&soup);
+        let welded = repairs_alike(&format!("{relative}, unwelded"), &apart);
+        let kept = apart.n_vertices() - welded;
+        assert!(
+            kept <= soup.n_vertices(),
+            "{relative}: {kept} vertices kept"
+        );
+    }
+}
+
+fn the_parallel_weld_repairs_a_generated_soup_like_one_thread<T: Real>() {
+    // A jittered torus, unwelded: 3 copies of each of 46,080 triangles' corners.
+    let torus = dg_mesh::generators::torus_with::<T>(
+        lit(1.0),
+        lit(0.4),
+        160,
+        72,
+        &dg_mesh::generators::Jitter::new(0.3, 4),
+    )
+    .unwrap();
+    let soup = unwelded(&PolygonSoup::from_triangles(
+        torus.positions().to_vec(),
+        torus.faces(),
+    ));
+    let welded = repairs_alike("torus 160×72, unwelded", &soup);
+    // Welding gives back the torus' own vertices.
+    assert_eq!(soup.n_vertices() - welded, torus.n_vertices());
 }

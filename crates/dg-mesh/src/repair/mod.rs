@@ -12,7 +12,9 @@
 //!    triangles keep the polygon's orientation and cover exactly its area.
 //! 3. **Weld** coincident vertices ([`Weld`]: exact by default, or within a tolerance relative to
 //!    the bounding-box diagonal, or not at all). A welded vertex takes the position of the
-//!    lowest-numbered input vertex of its class.
+//!    lowest-numbered input vertex of its class. The exact weld runs on the rayon pool
+//!    ([`RepairOptions::parallelism`]: the points split into shards by a hash of their
+//!    coordinates, each shard welded in input order), with the same classes as on one thread.
 //! 4. **Drop** triangles with a repeated vertex (in the file or created by welding) and
 //!    triangles on the same three vertices as an earlier one (the first is kept; the dropped
 //!    duplicate maps onto it).
@@ -37,6 +39,9 @@
 //! representative's position). All decisions are scale-invariant: tolerances are relative to
 //! the polygon's extent or the bounding box, so scaling the input by `1e±100` gives the same
 //! mesh scaled. Every step is `O(n log n)` or better except ear clipping (bounded by its limit).
+//! The result is bit-identical for [`Parallelism::Sequential`](dg_core::Parallelism) and
+//! `Rayon` with any number of threads; the steps other than the exact weld run on the calling
+//! thread.
 //!
 //! ```
 //! use dg_core::Vector3;
@@ -249,7 +254,7 @@ pub fn repair<T: Real>(
     };
 
     // Weld.
-    let class = weld::weld(&points, options.weld);
+    let class = weld::weld(&points, options.weld, options.parallelism);
     let mut welded = Tally::default();
     for (i, &c) in class.iter().enumerate() {
         if c as usize != i {

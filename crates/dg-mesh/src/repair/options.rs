@@ -1,5 +1,7 @@
 //! [`RepairOptions`]: what [`repair`](super::repair) may do.
 
+use dg_core::Parallelism;
+
 /// How coincident vertices are welded.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[non_exhaustive]
@@ -43,6 +45,8 @@ pub const DEFAULT_MAX_EAR_CLIPPING_CORNERS: usize = 20_000;
 /// assert_eq!(o.weld, Weld::Relative(1e-6));
 /// assert!(RepairOptions::strict().strict);
 /// assert_eq!(RepairOptions::default().without_weld().weld, Weld::None);
+/// let one_thread = RepairOptions::default().with_parallelism(dg_core::Parallelism::Sequential);
+/// assert!(!one_thread.parallelism.is_parallel());
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
@@ -59,6 +63,9 @@ pub struct RepairOptions {
     /// Largest non-convex polygon triangulated by ear clipping (default
     /// [`DEFAULT_MAX_EAR_CLIPPING_CORNERS`]).
     pub max_ear_clipping_corners: usize,
+    /// Rayon or the calling thread for the exact weld (default rayon); the result is
+    /// identical either way. The other steps run on the calling thread.
+    pub parallelism: Parallelism,
 }
 
 impl Default for RepairOptions {
@@ -68,6 +75,7 @@ impl Default for RepairOptions {
             strict: false,
             non_orientable: NonOrientable::Cut,
             max_ear_clipping_corners: DEFAULT_MAX_EAR_CLIPPING_CORNERS,
+            parallelism: Parallelism::default(),
         }
     }
 }
@@ -115,6 +123,13 @@ impl RepairOptions {
     #[must_use]
     pub fn with_max_ear_clipping_corners(mut self, corners: usize) -> Self {
         self.max_ear_clipping_corners = corners;
+        self
+    }
+
+    /// Sets [`parallelism`](Self::parallelism).
+    #[must_use]
+    pub fn with_parallelism(mut self, parallelism: Parallelism) -> Self {
+        self.parallelism = parallelism;
         self
     }
 }
