@@ -274,6 +274,9 @@ pub(crate) struct Run<'a, T> {
     /// The queue, one heap per insertion group (each pushed to by its own inserter; a round
     /// pops all of them, in parallel when they are large).
     queues: Vec<GroupQueue>,
+    /// The groups whose queue may hold entries (bit `g`; a superset, cleared when a scan
+    /// finds the queue empty), so that a small front scans a few groups, not 64.
+    live: u64,
     /// What each group popped for the next round (buffers kept from round to round).
     popped: Vec<Popped<T>>,
     /// The entries popped for the next round: emissions `(v, σ)` and crossings.
@@ -316,6 +319,7 @@ impl<'a, T: Real> Run<'a, T> {
             ],
             pools: (0..INSERT_GROUPS).map(|_| Vec::new()).collect(),
             queues: (0..INSERT_GROUPS).map(|_| GroupQueue::default()).collect(),
+            live: 0,
             popped: (0..INSERT_GROUPS).map(|_| Popped::default()).collect(),
             emits: Vec::new(),
             batches: Vec::new(),
@@ -362,7 +366,17 @@ impl<'a, T: Real> Run<'a, T> {
         self.round(Some(setup));
         let cap = key_of(self.max_distance);
         loop {
-            let top = self.queues.iter().map(|q| q.top).min().unwrap_or(u64::MAX);
+            let mut top = u64::MAX;
+            let mut rest = self.live;
+            while rest != 0 {
+                let g = rest.trailing_zeros() as usize;
+                rest &= rest - 1;
+                let t = self.queues[g].top;
+                if t == u64::MAX {
+                    self.live &= !(1 << g);
+                }
+                top = top.min(t);
+            }
             if top == u64::MAX || top > cap {
                 break;
             }
@@ -392,11 +406,13 @@ impl<'a, T: Real> Run<'a, T> {
         let group_size = self.group_size;
         let ctx = (&self.dist, &self.conn.vscale[..], self.tol);
         // The groups with entries due (`INSERT_GROUPS` <= 64 bits).
-        let due = self
-            .queues
-            .iter()
-            .enumerate()
-            .fold(0u64, |m, (g, q)| m | (u64::from(q.top <= limit) << g));
+        let mut due = 0u64;
+        let mut rest = self.live;
+        while rest != 0 {
+            let g = rest.trailing_zeros() as usize;
+            rest &= rest - 1;
+            due |= u64::from(self.queues[g].top <= limit) << g;
+        }
         let parallel = self.parallelism.is_parallel()
             && due.count_ones() > 1
             && self.queues.iter().map(|q| q.heap.len()).sum::<usize>() > MIN_PARALLEL_POPS;
@@ -538,6 +554,7 @@ impl<'a, T: Real> Run<'a, T> {
                 {
                     self.queued[vi] = key;
                     self.queues[vi / group_size].push(Entry::new(key, v, KIND_EMIT));
+                    self.live |= 1 << (vi / group_size);
                 }
             }
             add_stats(&mut self.stats, &piece.stats);
@@ -600,7 +617,10 @@ impl<'a, T: Real> Run<'a, T> {
             }
             vec![inserter]
         };
-        for inserter in inserters {
+        // (Inserter `k` of the parallel path is group `k`; the one of the sequential path
+        // marks groups from 0.)
+        for (k, inserter) in inserters.into_iter().enumerate() {
+            self.live |= inserter.touched << k;
             self.alive += inserter.inserted;
             self.stats.windows_pruned += inserter.pruned;
         }
@@ -702,6 +722,8 @@ struct Inserter<'s, T> {
     /// The queues of the insertion groups of the range, which receive the entries of the
     /// vertices whose smallest pending key dropped.
     queues: &'s mut [GroupQueue],
+    /// The groups of `queues` pushed to (bit per group of the range).
+    touched: u64,
     base: usize,
     group_size: usize,
     inserted: usize,
@@ -724,6 +746,7 @@ impl<'s, T: Real> Inserter<'s, T> {
             next_id,
             pools,
             queues,
+            touched: 0,
             base,
             group_size,
             inserted: 0,
@@ -755,6 +778,7 @@ impl<'s, T: Real> Inserter<'s, T> {
         if key < self.pkey[i] {
             self.pkey[i] = key;
             self.queues[group].push(Entry::new(key, c, KIND_BATCH));
+            self.touched |= 1 << group;
         }
     }
 }
