@@ -16,7 +16,8 @@ use mesh_fit::{FitOptions, FitPreset};
 #[non_exhaustive]
 pub struct SurfaceOptions {
     /// How arrays and files are repaired into a manifold mesh (default: exact welding, every
-    /// repair allowed; [`RepairOptions::strict`] refuses instead). Not used by
+    /// repair allowed; [`RepairOptions::strict`] refuses instead; their parallelism is
+    /// replaced by [`parallelism`](Self::parallelism)). Not used by
     /// [`Surface::from_mesh`](crate::Surface::from_mesh), whose mesh is valid already.
     pub repair: RepairOptions,
     /// The vertex fits (default: the `jet4` preset). Their own parallelism is replaced by

@@ -108,7 +108,8 @@ impl<T: Real> Surface<T> {
     /// [`SurfaceError::Repair`] if the soup cannot be repaired (or needs repair in strict
     /// mode).
     pub fn from_soup(soup: PolygonSoup<T>, options: &SurfaceOptions) -> Result<Self, SurfaceError> {
-        let repaired = dg_mesh::repair::repair(soup, &options.repair)?;
+        let repair = options.repair.with_parallelism(options.parallelism);
+        let repaired = dg_mesh::repair::repair(soup, &repair)?;
         Ok(Self::unfitted(
             repaired.mesh,
             InputMap::Repaired(Box::new(repaired.maps)),
