@@ -272,7 +272,7 @@ pub(crate) struct Run<'a, T> {
     /// Emptied window lists for reuse, per insertion group.
     pools: Vec<Vec<Vec<Window<T>>>>,
     /// The queue, one heap per insertion group (each pushed to by its own inserter; a round
-    /// pops all of them, in parallel when they are large).
+    /// pops the groups whose smallest key is due, in parallel on a large front).
     queues: Vec<GroupQueue>,
     /// The groups whose queue may hold entries (bit `g`; a superset, cleared when a scan
     /// finds the queue empty), so that a small front scans a few groups, not 64.
