@@ -676,7 +676,6 @@ const MIN_PARALLEL_POPS: usize = 4096;
 
 /// Pops the entries up to `limit` of one group's queue (vertices from `base`): the
 /// emissions still due and the crossings still pending (stale entries are dropped).
-#[allow(clippy::too_many_arguments)]
 fn pop_group<T: Real>(
     queue: &mut GroupQueue,
     emitted: &mut [T],
@@ -1173,7 +1172,6 @@ fn propagate<T: Real>(
 /// The child of `w` through the edge `exit` of its face on `side`, for the rays entering at
 /// `range`; `ends` are the endpoints of the child's edge (in the child's orientation).
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
 fn cross_side<T: Real>(
     ctx: &Context<'_, T>,
     w: &Window<T>,
