@@ -340,6 +340,10 @@ fn ties<T: Real>(a: &Window<T>, b: &Window<T>, lo: T, hi: T, ra0: T, rb0: T) -> 
     (out, n)
 }
 
+/// Overlaps narrower than this many edge tolerances that cover less than half of each
+/// window are not checked (see [`trim_pair`]).
+const SLIVER: f64 = 1e4;
+
 /// Pairwise check of two windows on the same half-edge: removes from the ends of each the
 /// parts of their overlap where the other is strictly shorter (`new` also loses exact
 /// near-ties, so duplicates die). Interior pieces are kept (conservative). `old` is only
@@ -353,6 +357,14 @@ pub(crate) fn trim_pair<T: Real>(
     let lo = new.b0.max(old.b0);
     let hi = new.b1.min(old.b1);
     if lo > hi {
+        return (true, true);
+    }
+    // A sliver of an overlap (where rays of two windows that meet at a tie diverge by a
+    // rounding's angle) is left to both: keeping a piece is always exact, and what a check
+    // could cut from it is narrower than the overlap. (A window mostly covered by the
+    // other is still checked: it may be a duplicate.)
+    let width = hi - lo;
+    if width < tol * lit::<T>(SLIVER) && width + width < (new.b1 - new.b0).min(old.b1 - old.b0) {
         return (true, true);
     }
     let tie = tol * lit::<T>(1e-2);
