@@ -597,6 +597,7 @@ impl<'a, T: Real> Run<'a, T> {
                             inserter.insert(&ctx, c, w);
                         }
                     }
+                    inserter.queue_lowered();
                     inserter
                 })
                 .collect()
@@ -615,6 +616,7 @@ impl<'a, T: Real> Run<'a, T> {
                     inserter.insert(&ctx, c, w);
                 }
             }
+            inserter.queue_lowered();
             vec![inserter]
         };
         // (Inserter `k` of the parallel path is group `k`; the one of the sequential path
@@ -723,6 +725,9 @@ struct Inserter<'s, T> {
     queues: &'s mut [GroupQueue],
     /// The groups of `queues` pushed to (bit per group of the range).
     touched: u64,
+    /// The vertices (from `base`) whose smallest pending key dropped, queued once at the
+    /// end of the phase (with repeats).
+    lowered: Vec<u32>,
     base: usize,
     group_size: usize,
     inserted: usize,
@@ -746,6 +751,7 @@ impl<'s, T: Real> Inserter<'s, T> {
             pools,
             queues,
             touched: 0,
+            lowered: Vec::new(),
             base,
             group_size,
             inserted: 0,
@@ -776,7 +782,19 @@ impl<'s, T: Real> Inserter<'s, T> {
         self.inserted += 1;
         if key < self.pkey[i] {
             self.pkey[i] = key;
-            self.queues[group].push(Entry::new(key, c, KIND_BATCH));
+            self.lowered.push(i as u32);
+        }
+    }
+
+    /// Queues the vertices whose smallest pending key dropped in this phase, one entry each
+    /// (a key that drops several times in a phase would otherwise leave stale entries).
+    fn queue_lowered(&mut self) {
+        self.lowered.sort_unstable();
+        self.lowered.dedup();
+        let shift = self.group_size.trailing_zeros();
+        for &i in &self.lowered {
+            let group = (i as usize) >> shift;
+            self.queues[group].push(Entry::new(self.pkey[i as usize], (self.base + i as usize) as u32, KIND_BATCH));
             self.touched |= 1 << group;
         }
     }
