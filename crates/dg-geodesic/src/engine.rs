@@ -794,7 +794,11 @@ impl<'s, T: Real> Inserter<'s, T> {
         let shift = self.group_size.trailing_zeros();
         for &i in &self.lowered {
             let group = (i as usize) >> shift;
-            self.queues[group].push(Entry::new(self.pkey[i as usize], (self.base + i as usize) as u32, KIND_BATCH));
+            self.queues[group].push(Entry::new(
+                self.pkey[i as usize],
+                (self.base + i as usize) as u32,
+                KIND_BATCH,
+            ));
             self.touched |= 1 << group;
         }
     }

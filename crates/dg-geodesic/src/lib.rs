@@ -47,7 +47,9 @@
 //!   the half-edge's windows sorted by start when it is propagated (`O(k log k)`): the
 //!   sign of the difference is settled from slope bounds where it can be, else the two
 //!   distance functions meet at the roots of a quadratic (factored coefficients, Newton
-//!   polishing far from the sources); beaten end pieces are cut from both;
+//!   polishing far from the sources); beaten end pieces are cut from both. An overlap
+//!   narrower than 10⁴ tolerances (about 1.5·10⁻⁶ of the edge) that covers less than half of
+//!   either window is left to both: keeping a piece is always exact;
 //! - *one angle, two sides*: a window that is not the best one at `c` through the same edge
 //!   keeps only the rays on its own side of the best ray `z → c`; rays crossing it are beaten
 //!   at the crossing point (triangle inequality);

@@ -359,10 +359,10 @@ pub(crate) fn trim_pair<T: Real>(
     if lo > hi {
         return (true, true);
     }
-    // A sliver of an overlap (where rays of two windows that meet at a tie diverge by a
-    // rounding's angle) is left to both: keeping a piece is always exact, and what a check
-    // could cut from it is narrower than the overlap. (A window mostly covered by the
-    // other is still checked: it may be a duplicate.)
+    // A sliver of an overlap (two windows that meet at a tie with nearly parallel rays) is
+    // left to both: keeping a piece of a window is always exact (it carries a real path),
+    // and what a check could cut is no wider than the overlap. (A window mostly covered by
+    // the other is still checked: it may be a duplicate.)
     let width = hi - lo;
     if width < tol * lit::<T>(SLIVER) && width + width < (new.b1 - new.b0).min(old.b1 - old.b0) {
         return (true, true);
@@ -641,6 +641,21 @@ mod tests {
         let mut d = c;
         let (nc, nd) = trim_pair(&mut c, &mut d, true, 1e-10);
         assert!(!nc && nd);
+    }
+
+    #[test]
+    fn a_sliver_overlap_is_left_to_both_but_a_covered_duplicate_dies() {
+        // Overlap of 1e-7 at a tie of two sources: both windows keep it.
+        let tol = 1e-10;
+        let mut a = w(0.0, 0.5 + 1e-7, 0.2, -1.0, 0.0);
+        let mut b = w(0.5, 1.0, 0.8, -1.0, 0.0);
+        let (a0, b0) = (a, b);
+        assert_eq!(trim_pair(&mut b, &mut a, true, tol), (true, true));
+        assert_eq!((a, b), (a0, b0));
+        // Just as narrow, but all of the new window: a duplicate of the old one still dies.
+        let mut c = w(0.5, 0.5 + 1e-7, 0.2, -1.0, 0.0);
+        let mut d = a0;
+        assert_eq!(trim_pair(&mut c, &mut d, true, tol), (false, true));
     }
 
     #[test]
