@@ -18,13 +18,13 @@ use super::options::Weld;
 /// For every input vertex, the input vertex it is welded to (its class representative, the
 /// smallest index of the class; itself when not welded).
 pub(crate) fn weld(points: &[[f64; 3]], weld: Weld, parallelism: Parallelism) -> Vec<u32> {
-    let exact = |points| match parallelism {
+    let exact_weld = |points| match parallelism {
         Parallelism::Sequential => exact(points),
         Parallelism::Rayon => exact_sharded(points),
     };
     match weld {
         Weld::None => (0..points.len() as u32).collect(),
-        Weld::Exact => exact(points),
+        Weld::Exact => exact_weld(points),
         Weld::Relative(rel) => {
             let (lo, hi) = bounds(points);
             // The diagonal, computed on halved extents so it cannot overflow.
@@ -34,7 +34,7 @@ pub(crate) fn weld(points: &[[f64; 3]], weld: Weld, parallelism: Parallelism) ->
             if tol > 0.0 && tol.is_finite() {
                 within(points, lo, tol)
             } else {
-                exact(points)
+                exact_weld(points)
             }
         }
     }
