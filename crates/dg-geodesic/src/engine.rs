@@ -48,6 +48,10 @@ const POOLED_LISTS: usize = 512;
 /// Capacity of a new window list.
 const LIST_CAPACITY: usize = 8;
 
+/// Insertion groups per task of a parallel insertion (a divisor of [`INSERT_GROUPS`]): fewer,
+/// larger tasks than groups, as the work of a group is small.
+const GROUPS_PER_INSERTER: usize = 8;
+
 /// New windows of a round below which they are inserted on the calling thread.
 const MIN_PARALLEL_INSERTS: usize = 256;
 
@@ -573,25 +577,22 @@ impl<'a, T: Real> Run<'a, T> {
                 .par_iter_mut()
                 .for_each(|p| group_children(p, group_size));
             let pieces = &pieces;
+            let span = group_size * GROUPS_PER_INSERTER;
             self.pending
-                .par_chunks_mut(group_size)
-                .zip(self.pkey.par_chunks_mut(group_size))
-                .zip(self.next_id.par_chunks_mut(group_size))
-                .zip(self.pools.par_chunks_mut(1))
-                .zip(self.queues.par_chunks_mut(1))
+                .par_chunks_mut(span)
+                .zip(self.pkey.par_chunks_mut(span))
+                .zip(self.next_id.par_chunks_mut(span))
+                .zip(self.pools.par_chunks_mut(GROUPS_PER_INSERTER))
+                .zip(self.queues.par_chunks_mut(GROUPS_PER_INSERTER))
                 .enumerate()
-                .map(|(g, ((((pending, pkey), next_id), pools), queues))| {
-                    let mut inserter = Inserter::new(
-                        pending,
-                        pkey,
-                        next_id,
-                        pools,
-                        queues,
-                        g * group_size,
-                        group_size,
-                    );
+                .map(|(t, ((((pending, pkey), next_id), pools), queues))| {
+                    let mut inserter =
+                        Inserter::new(pending, pkey, next_id, pools, queues, t * span, group_size);
+                    // (The children of consecutive groups are consecutive in `order`.)
+                    let g = t * GROUPS_PER_INSERTER;
+                    let end = (g + GROUPS_PER_INSERTER).min(INSERT_GROUPS);
                     for piece in pieces {
-                        let r = piece.group_start[g] as usize..piece.group_start[g + 1] as usize;
+                        let r = piece.group_start[g] as usize..piece.group_start[end] as usize;
                         for &k in &piece.order[r] {
                             let (c, w) = piece.children[k as usize];
                             inserter.insert(&ctx, c, w);
@@ -619,10 +620,10 @@ impl<'a, T: Real> Run<'a, T> {
             inserter.queue_lowered();
             vec![inserter]
         };
-        // (Inserter `k` of the parallel path is group `k`; the one of the sequential path
-        // marks groups from 0.)
+        // (Inserter `k` of the parallel path starts at group `k GROUPS_PER_INSERTER`; the one
+        // of the sequential path at group 0.)
         for (k, inserter) in inserters.into_iter().enumerate() {
-            self.live |= inserter.touched << k;
+            self.live |= inserter.touched << (k * GROUPS_PER_INSERTER);
             self.alive += inserter.inserted;
             self.stats.windows_pruned += inserter.pruned;
         }
