@@ -10,9 +10,10 @@
 //!    phase at the same values whatever the order of the writes;
 //! 2. *inserts* (in parallel, one task per range of vertex ids): each new window is trimmed by
 //!    the distances of its edge's endpoints, now fixed for the phase, and appended to the
-//!    pending windows of the vertex opposite its edge; the range's own queue receives the
-//!    vertex's entry when its smallest pending key drops. The next round pops the ranges
-//!    whose smallest key is due and merges them in the order of one global queue.
+//!    pending windows of the vertex opposite its edge; at the end of the phase the range's
+//!    own queue receives one entry for each vertex whose smallest pending key dropped. The
+//!    next round pops the ranges whose smallest key is due and merges them in the order of
+//!    one global queue.
 //!
 //! Every decision reads state fixed at the start of its phase and writes state only its task
 //! owns, and the outputs are merged in task order, so the result does not depend on the
