@@ -92,3 +92,8 @@ pub use surfaces::{
     Reparametrized, Sphere, Torus, Transformed,
 };
 pub use sym2::{SymmetricEigen2, symmetric_eigen2};
+
+/// The examples of the crate's README, compiled and run as doctests.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctest;

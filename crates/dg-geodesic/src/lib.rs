@@ -137,3 +137,8 @@ pub use api::{
 };
 pub use error::GeodesicError;
 pub use path::{GeodesicPath, write_paths_csv, write_paths_obj};
+
+/// The example of the crate's README, compiled and run as a doctest.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctest;

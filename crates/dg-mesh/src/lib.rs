@@ -116,3 +116,8 @@ pub use stencil::{DEFAULT_MAX_POINTS, RingStencils, StencilOptions};
 pub use surface_point::{SurfaceLocation, SurfacePoint, barycentric_tolerance};
 pub use tangent::{TangentFrame, area_weighted_normal, tangent_frames};
 pub use topology::Topology;
+
+/// The examples of the crate's README, compiled and run as doctests.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctest;

@@ -137,3 +137,8 @@ pub use linear::{LinearPoint, VertexEstimate, piecewise_linear_gradient};
 pub use sampling::{PoissonOptions, PoissonSamples, PoissonTarget, poisson_disk_samples};
 pub use sampling::{Reconstruction, reconstruct_mesh, regular_samples};
 pub use sparse::{SparseEvaluation, SparseFieldValues};
+
+/// The examples of the crate's README, compiled and run as doctests.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctest;

@@ -127,3 +127,8 @@ pub use report::{Fallback, FitReport, PseudoInverseMethod, StencilKind};
 #[cfg(feature = "solve")]
 pub use solve::{solve_poisson, solve_sparse, to_faer};
 pub use sprs;
+
+/// The examples of the crate's README, compiled and run as doctests.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctest;
