@@ -41,13 +41,16 @@ const BAND: f64 = 0.5;
 /// the merge order does not depend on the number of threads).
 const TASKS_PER_PIECE: usize = 16;
 
-/// Emptied window lists (of up to `4 LIST_CAPACITY` windows) are kept for reuse by any vertex
+/// Emptied window lists (of up to [`POOLED_CAPACITY`] windows) are kept for reuse by any vertex
 /// of the same insertion group, up to this many per group, so that the memory kept stays near
 /// that of the live windows.
 const POOLED_LISTS: usize = 512;
 
-/// Capacity of a new window list.
-const LIST_CAPACITY: usize = 8;
+/// Capacity of a new window list (most lists never grow: a list that does costs a copy).
+const LIST_CAPACITY: usize = 16;
+
+/// Largest capacity of a pooled list.
+const POOLED_CAPACITY: usize = 32;
 
 /// Insertion groups per task of a parallel insertion (a divisor of [`INSERT_GROUPS`]): fewer,
 /// larger tasks than groups, as the work of a group is small.
@@ -545,7 +548,7 @@ impl<'a, T: Real> Run<'a, T> {
         for piece in pieces.iter_mut() {
             for (c, list) in piece.emptied.drain(..) {
                 let pool = &mut self.pools[c as usize / group_size];
-                if pool.len() < POOLED_LISTS && list.capacity() <= 4 * LIST_CAPACITY {
+                if pool.len() < POOLED_LISTS && list.capacity() <= POOLED_CAPACITY {
                     pool.push(list);
                 }
             }

@@ -240,7 +240,8 @@ fn two<T: Real>() -> T {
     T::one() + T::one()
 }
 
-/// The ties `D_a(x) = D_b(x)` inside `(lo, hi)`, at most two, sorted; `n` of them valid.
+/// The ties `D_a(x) = D_b(x)` inside `(lo, hi)`, at most two, sorted; `n` of them valid
+/// (the others are `hi`).
 /// `ra0`, `rb0` are the distances from `(lo, 0)` to the two sources.
 fn ties<T: Real>(a: &Window<T>, b: &Window<T>, lo: T, hi: T, ra0: T, rb0: T) -> ([T; 2], usize) {
     // Local origin at lo: A = a.s - lo, B = b.s - lo, X = (t, 0).
@@ -429,9 +430,8 @@ pub(crate) fn trim_pair<T: Real>(
         return (true, true);
     }
     let (r, nr) = ties(new, old, lo, hi, ra_lo, rb_lo);
-    let mut pts = [lo, hi, hi, hi];
-    pts[1..1 + nr].copy_from_slice(&r[..nr]);
-    pts[1 + nr] = hi;
+    // (`ties` pads its roots with `hi`.)
+    let pts = [lo, r[0], r[1], hi];
     let n = nr + 2;
     let p = &pts[..n];
     let m = n - 1;
