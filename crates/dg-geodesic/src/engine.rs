@@ -290,8 +290,13 @@ pub(crate) struct Run<'a, T> {
     /// The entries popped for the next round: emissions `(v, σ)` and crossings.
     emits: Vec<(u32, T)>,
     batches: Vec<u32>,
-    /// Buffers kept from round to round.
-    spare: Vec<PieceOutput<T>>,
+    /// The outputs of a round's pieces, kept from round to round with their buffers (a round
+    /// uses the first few).
+    pieces: Vec<PieceOutput<T>>,
+    /// The allocation of a round's task list, kept from round to round.
+    tasks: Vec<Task<'a, T>>,
+    /// The buffer of the vertices whose key dropped in an insertion on this thread.
+    lowered: Vec<u32>,
     stats: GeodesicStats,
     alive: usize,
     kept: Vec<Window<T>>,
@@ -331,7 +336,9 @@ impl<'a, T: Real> Run<'a, T> {
             popped: (0..INSERT_GROUPS).map(|_| Popped::default()).collect(),
             emits: Vec::new(),
             batches: Vec::new(),
-            spare: Vec::new(),
+            pieces: Vec::new(),
+            tasks: Vec::new(),
+            lowered: Vec::new(),
             stats: GeodesicStats::default(),
             alive: 0,
             kept: Vec::new(),
@@ -472,7 +479,8 @@ impl<'a, T: Real> Run<'a, T> {
         // Emissions first (in pop order), then the crossings by vertex id, each with its
         // own slice of the best rays.
         self.batches.sort_unstable();
-        let mut tasks: Vec<Task<'_, T>> = Vec::with_capacity(self.emits.len() + self.batches.len());
+        let mut tasks = recycle(std::mem::take(&mut self.tasks));
+        tasks.reserve(self.emits.len() + self.batches.len());
         for &(v, sigma) in &self.emits {
             tasks.push(Task {
                 vertex: v,
@@ -524,9 +532,11 @@ impl<'a, T: Real> Run<'a, T> {
         // thread.)
         let parallel = self.parallelism.is_parallel();
         let n_pieces = tasks.len().div_ceil(TASKS_PER_PIECE);
-        let mut pieces: Vec<PieceOutput<T>> = (0..n_pieces)
-            .map(|_| self.spare.pop().unwrap_or_else(PieceOutput::new))
-            .collect();
+        let used = n_pieces + usize::from(extra.is_some());
+        while self.pieces.len() < used {
+            self.pieces.push(PieceOutput::new());
+        }
+        let pieces = &mut self.pieces[..used];
         if parallel && n_pieces > 1 {
             tasks
                 .par_chunks_mut(TASKS_PER_PIECE)
@@ -538,10 +548,10 @@ impl<'a, T: Real> Run<'a, T> {
                 .zip(pieces.iter_mut())
                 .for_each(cross);
         }
-        drop(tasks);
+        self.tasks = recycle(tasks);
         self.batches.clear();
         if let Some(extra) = extra {
-            pieces.push(extra);
+            pieces[n_pieces] = extra;
         }
         // Pseudo-sources whose distance dropped queue a (re-)emission; the emptied lists go
         // to the pool of their vertex's group (a list's capacity does not change results).
@@ -576,11 +586,11 @@ impl<'a, T: Real> Run<'a, T> {
         // ids. Either way each vertex receives its windows in the same order (pieces in
         // order, each piece's windows in order), so the windows get the same ids.
         let n_children: usize = pieces.iter().map(|p| p.children.len()).sum();
-        let inserters: Vec<Inserter<'_, T>> = if parallel && n_children > MIN_PARALLEL_INSERTS {
+        if parallel && n_children > MIN_PARALLEL_INSERTS {
             pieces
                 .par_iter_mut()
                 .for_each(|p| group_children(p, group_size));
-            let pieces = &pieces;
+            let pieces = &*pieces;
             let span = group_size * GROUPS_PER_INSERTER;
             self.pending
                 .par_chunks_mut(span)
@@ -590,8 +600,16 @@ impl<'a, T: Real> Run<'a, T> {
                 .zip(self.queues.par_chunks_mut(GROUPS_PER_INSERTER))
                 .enumerate()
                 .map(|(t, ((((pending, pkey), next_id), pools), queues))| {
-                    let mut inserter =
-                        Inserter::new(pending, pkey, next_id, pools, queues, t * span, group_size);
+                    let mut inserter = Inserter::new(
+                        pending,
+                        pkey,
+                        next_id,
+                        pools,
+                        queues,
+                        t * span,
+                        group_size,
+                        Vec::new(),
+                    );
                     // (The children of consecutive groups are consecutive in `order`.)
                     let g = t * GROUPS_PER_INSERTER;
                     let end = (g + GROUPS_PER_INSERTER).min(INSERT_GROUPS);
@@ -603,9 +621,17 @@ impl<'a, T: Real> Run<'a, T> {
                         }
                     }
                     inserter.queue_lowered();
-                    inserter
+                    inserter.finish()
                 })
-                .collect()
+                .collect::<Vec<_>>()
+                .into_iter()
+                .enumerate()
+                .for_each(|(k, (touched, inserted, pruned, _))| {
+                    // (Inserter `k` starts at group `k GROUPS_PER_INSERTER`.)
+                    self.live |= touched << (k * GROUPS_PER_INSERTER);
+                    self.alive += inserted;
+                    self.stats.windows_pruned += pruned;
+                });
         } else {
             let mut inserter = Inserter::new(
                 &mut self.pending,
@@ -615,25 +641,22 @@ impl<'a, T: Real> Run<'a, T> {
                 &mut self.queues,
                 0,
                 group_size,
+                std::mem::take(&mut self.lowered),
             );
-            for piece in &pieces {
+            for piece in pieces.iter() {
                 for &(c, w) in &piece.children {
                     inserter.insert(&ctx, c, w);
                 }
             }
             inserter.queue_lowered();
-            vec![inserter]
-        };
-        // (Inserter `k` of the parallel path starts at group `k GROUPS_PER_INSERTER`; the one
-        // of the sequential path at group 0.)
-        for (k, inserter) in inserters.into_iter().enumerate() {
-            self.live |= inserter.touched << (k * GROUPS_PER_INSERTER);
-            self.alive += inserter.inserted;
-            self.stats.windows_pruned += inserter.pruned;
+            let (touched, inserted, pruned, lowered) = inserter.finish();
+            self.live |= touched;
+            self.alive += inserted;
+            self.stats.windows_pruned += pruned;
+            self.lowered = lowered;
         }
-        for mut piece in pieces {
+        for piece in self.pieces[..used].iter_mut() {
             piece.clear();
-            self.spare.push(piece);
         }
         self.stats.peak_windows = self.stats.peak_windows.max(self.alive);
     }
@@ -748,7 +771,9 @@ impl<'s, T: Real> Inserter<'s, T> {
         queues: &'s mut [GroupQueue],
         base: usize,
         group_size: usize,
+        mut lowered: Vec<u32>,
     ) -> Self {
+        lowered.clear();
         Self {
             pending,
             pkey,
@@ -756,7 +781,7 @@ impl<'s, T: Real> Inserter<'s, T> {
             pools,
             queues,
             touched: 0,
-            lowered: Vec::new(),
+            lowered,
             base,
             group_size,
             inserted: 0,
@@ -791,6 +816,12 @@ impl<'s, T: Real> Inserter<'s, T> {
         }
     }
 
+    /// What the phase did: the groups pushed to, windows inserted and pruned, and the buffer
+    /// of [`Inserter::lowered`] for reuse.
+    fn finish(self) -> (u64, usize, usize, Vec<u32>) {
+        (self.touched, self.inserted, self.pruned, self.lowered)
+    }
+
     /// Queues the vertices whose smallest pending key dropped in this phase, one entry each
     /// (a key that drops several times in a phase would otherwise leave stale entries).
     fn queue_lowered(&mut self) {
@@ -807,6 +838,14 @@ impl<'s, T: Real> Inserter<'s, T> {
             self.touched |= 1 << group;
         }
     }
+}
+
+/// An empty task list with the allocation of `tasks` (the standard library collects an
+/// iterator over a vector into elements of the same layout in place), so that a round does
+/// not allocate its list.
+fn recycle<'a, 'b, T>(mut tasks: Vec<Task<'a, T>>) -> Vec<Task<'b, T>> {
+    tasks.clear();
+    tasks.into_iter().map(|_| unreachable!()).collect()
 }
 
 fn add_stats(total: &mut GeodesicStats, part: &GeodesicStats) {
