@@ -73,6 +73,11 @@ def peer(obj, source, repeats, timeout):
     return dict(kv.split("=") for kv in out.split())
 
 
+def secs(x):
+    """A time for the table: four decimals below 0.1 s."""
+    return f"{x:.4f} s" if x < 0.1 else f"{x:.3f} s"
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--peer", nargs=3, metavar=("OBJ", "SOURCE", "REPEATS"))
@@ -86,7 +91,8 @@ def main():
     cases = [
         ("bunny_70k", bunny, 4870, 3, 3),
         ("bunny 280k (Loop 1)", bunny + "@loop1", 4870, 2, 1),
-        ("strip 1x10000", "strip:10000", 0, 3, 3),
+        # (Milliseconds: best of many, as a busy host's noise is of that size.)
+        ("strip 1x10000", "strip:10000", 0, 20, 20),
     ]
     if a.large:
         cases.insert(2, ("bunny 1.1M (Loop 2)", bunny + "@loop2", 4870, 1, 1))
@@ -107,11 +113,11 @@ def main():
                 ratio = f"> {a.peer_timeout / t:.1f}x"
                 ratio_p = f"> {a.peer_timeout / tp:.1f}x"
             else:
-                peer_s = f"{float(p['solve_s']):.3f} s"
+                peer_s = secs(float(p["solve_s"]))
                 ratio = f"{float(p['solve_s']) / t:.1f}x"
                 ratio_p = f"{float(p['solve_s']) / tp:.1f}x"
             rows.append(
-                f"| {name} | {best['faces']} | {t:.3f} s | {tp:.3f} s | {peer_s} | {ratio} | "
+                f"| {name} | {best['faces']} | {secs(t)} | {secs(tp)} | {peer_s} | {ratio} | "
                 f"{ratio_p} | {float(best['propagated_per_face']):.1f} | "
                 f"{float(best['ns_per_window']):.0f} | {l0} / {l1} |"
             )
