@@ -592,7 +592,8 @@ impl<'a, T: Real> Run<'a, T> {
                 .for_each(|p| group_children(p, group_size));
             let pieces = &*pieces;
             let span = group_size * GROUPS_PER_INSERTER;
-            self.pending
+            let outcomes: Vec<_> = self
+                .pending
                 .par_chunks_mut(span)
                 .zip(self.pkey.par_chunks_mut(span))
                 .zip(self.next_id.par_chunks_mut(span))
@@ -623,15 +624,13 @@ impl<'a, T: Real> Run<'a, T> {
                     inserter.queue_lowered();
                     inserter.finish()
                 })
-                .collect::<Vec<_>>()
-                .into_iter()
-                .enumerate()
-                .for_each(|(k, (touched, inserted, pruned, _))| {
-                    // (Inserter `k` starts at group `k GROUPS_PER_INSERTER`.)
-                    self.live |= touched << (k * GROUPS_PER_INSERTER);
-                    self.alive += inserted;
-                    self.stats.windows_pruned += pruned;
-                });
+                .collect();
+            // (Inserter `k` starts at group `k GROUPS_PER_INSERTER`.)
+            for (k, (touched, inserted, pruned, _)) in outcomes.into_iter().enumerate() {
+                self.live |= touched << (k * GROUPS_PER_INSERTER);
+                self.alive += inserted;
+                self.stats.windows_pruned += pruned;
+            }
         } else {
             let mut inserter = Inserter::new(
                 &mut self.pending,
