@@ -44,7 +44,10 @@
 //!   as `σ + |x − s| − |P x|` is monotone along the edge, the beaten part is an end interval
 //!   whose boundary solves a linear equation, so windows are trimmed or dropped exactly;
 //! - *pairwise checks* of overlapping windows waiting on the same edge, in one sweep over
-//!   the half-edge's windows sorted by start when it is propagated (`O(k log k)`): the
+//!   the half-edge's windows sorted by start when it is propagated (`O(k log k)`): a
+//!   window whose source is as far from the other's as its distance is longer (a
+//!   pseudo-source and the window whose ray through that vertex set its distance) is
+//!   nowhere shorter, by the triangle inequality, and loses the overlap; otherwise the
 //!   sign of the difference is settled from slope bounds where it can be, else the two
 //!   distance functions meet at the roots of a quadratic (factored coefficients, Newton
 //!   polishing far from the sources); beaten end pieces are cut from both. An overlap

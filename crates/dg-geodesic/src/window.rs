@@ -369,6 +369,20 @@ pub(crate) fn trim_pair<T: Real>(
         return (true, true);
     }
     let tie = tol * lit::<T>(1e-2);
+    let new_shorter = |w: &mut Window<T>| !old_pending || cut_ends(w, lo, hi, &[lo, hi], &[true]);
+    let old_shorter = |w: &mut Window<T>| cut_ends(w, lo, hi, &[lo, hi], &[true]);
+    // `D_b(x) - D_a(x) >= σ_b - σ_a - |s_b - s_a|` everywhere (the triangle inequality): when
+    // that bound is about zero, the cones touch along a ray and `b` is nowhere shorter. This
+    // is the usual pair of a pseudo-source's window and the window whose ray through that
+    // vertex set its distance; the overlap is cut from `b` without locating the tangency.
+    let gap = dist2([new.sx, new.sy], [old.sx, old.sy]);
+    let touch = -(tie * lit::<T>(0.5));
+    if (new.sigma - old.sigma) - gap >= touch {
+        return (old_shorter(new), true);
+    }
+    if (old.sigma - new.sigma) - gap >= touch {
+        return (true, new_shorter(old));
+    }
     let z = T::zero();
     let (ra_lo, ra_hi) = (
         dist2([lo, z], [new.sx, new.sy]),
@@ -388,8 +402,6 @@ pub(crate) fn trim_pair<T: Real>(
     let cross = |x0: T, r0: T, x1: T, r1: T| (x0 - old.sx) * r1 - (x1 - new.sx) * r0;
     let positive = rb_lo > z && rb_hi > z && ra_lo > z && ra_hi > z;
     let monotone = positive && (cross(lo, rb_lo, hi, ra_hi) > z || cross(hi, rb_hi, lo, ra_lo) < z);
-    let new_shorter = |w: &mut Window<T>| !old_pending || cut_ends(w, lo, hi, &[lo, hi], &[true]);
-    let old_shorter = |w: &mut Window<T>| cut_ends(w, lo, hi, &[lo, hi], &[true]);
     if monotone {
         if diff_lo.above(tol) && diff_hi.above(tol) {
             return (true, new_shorter(old));
@@ -670,6 +682,40 @@ mod tests {
         let mut c = w(0.6, 0.9, 0.5, -1.0, 1.0);
         let mut d = w(0.0, 1.0, 0.5, -1.0, 0.0);
         assert_eq!(trim_pair(&mut c, &mut d, true, 1e-10), (false, true));
+    }
+
+    #[test]
+    fn a_pseudo_source_window_loses_its_overlap_with_the_window_through_its_vertex() {
+        // The source s = (0.2, -2) lights the vertex p = (0.5, -0.5), which therefore has
+        // σ = |p - s|; beyond p the two cones touch along the ray s -> p (it meets the edge at
+        // x = 0.6) and the window of p is nowhere shorter than that of s.
+        let (s, p) = ([0.2, -2.0], [0.5, -0.5]);
+        let sigma = dist2(s, p);
+        let direct = w(0.5, 1.5, s[0], s[1], 0.0);
+        let via_p = w(0.0, 0.9, p[0], p[1], sigma);
+        for x in [0.5, 0.7, 0.8, 0.9] {
+            assert!(via_p.dist_at(x) >= direct.dist_at(x) - 1e-15);
+        }
+        assert!((via_p.dist_at(0.6) - direct.dist_at(0.6)).abs() < 1e-15);
+        let tol = 1e-10;
+        // Either order of arrival: the window of p loses [0.5, 0.9], the direct one keeps all.
+        let (mut a, mut b) = (via_p, direct);
+        assert_eq!(trim_pair(&mut b, &mut a, true, tol), (true, true));
+        assert_eq!((a.b0, a.b1), (0.0, 0.5));
+        assert_eq!(b, direct);
+        let (mut a, mut b) = (via_p, direct);
+        assert_eq!(trim_pair(&mut a, &mut b, true, tol), (true, true));
+        assert_eq!((a.b0, a.b1), (0.0, 0.5));
+        assert_eq!(b, direct);
+        // A vertex reached by a slightly shorter path is not dominated: its window is the
+        // shorter one on an interval around x = 0.6, so it keeps the overlap up to the tie
+        // beyond 0.6 (the direct window keeps all: the interval is inside it).
+        let mut a = w(0.0, 0.9, p[0], p[1], sigma - 1e-3);
+        let mut b = direct;
+        assert_eq!(trim_pair(&mut b, &mut a, true, tol), (true, true));
+        assert!(a.b1 > 0.6 && a.b1 < 0.9, "{}", a.b1);
+        assert!((a.dist_at(a.b1) - b.dist_at(a.b1)).abs() < 1e-12);
+        assert_eq!(b, direct);
     }
 
     #[test]
