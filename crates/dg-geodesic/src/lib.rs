@@ -50,7 +50,8 @@
 //!   nowhere shorter, by the triangle inequality, and loses the overlap; otherwise the
 //!   sign of the difference is settled from slope bounds where it can be, else the two
 //!   distance functions meet at the roots of a quadratic (factored coefficients, Newton
-//!   polishing far from the sources); beaten end pieces are cut from both. An overlap
+//!   polishing far from the sources; for equal source distances, at the one root of a
+//!   linear equation); beaten end pieces are cut from both. An overlap
 //!   narrower than 10⁴ tolerances (about 1.5·10⁻⁶ of the edge) that covers less than half of
 //!   either window is left to both: keeping a piece is always exact;
 //! - *one angle, two sides*: a window that is not the best one at `c` through the same edge

@@ -274,7 +274,14 @@ fn ties<T: Real>(a: &Window<T>, b: &Window<T>, lo: T, hi: T, ra0: T, rb0: T) -> 
         }
     };
     let scale = qa.abs().max(qb.abs()).max(qc.abs());
-    if scale > T::zero() {
+    if k == T::zero() {
+        // Equal σ (one source reached around both sides of a vertex): the tie is the zero of
+        // g = ra² - rb², linear in t. (The quadratic is g², whose double root rounds to
+        // none, one or two roots.)
+        if g1 != T::zero() {
+            push(-g0 / g1);
+        }
+    } else if scale > T::zero() {
         if qa.abs() > scale * dg_core::epsilon::<T>() * lit::<T>(16.0) {
             let disc = qb * qb - qa * qc * four;
             if disc >= T::zero() {
@@ -637,6 +644,52 @@ mod tests {
         );
         for x in &r[..n] {
             assert!(diff_at(&a, &b, *x).abs() < 1e-13, "{}", diff_at(&a, &b, *x));
+        }
+    }
+
+    #[test]
+    fn equal_distances_tie_once_on_the_bisector() {
+        // Two images of one source (equal σ) on either side of the bisector's foot t*: one
+        // tie, at t*, from near the edge to far away (where the squared equation's double
+        // root would round to none or two).
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut unit = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..500 {
+            let depth = 10f64.powf(-1.0 + 4.0 * unit());
+            let t_star = 0.1 + 0.8 * unit();
+            let (ux, uy) = (1.0 + unit(), unit() - 0.5);
+            let offset = depth * (0.01 + 0.1 * unit());
+            // b = a reflected in the line through (t*, 0) perpendicular to (ux, uy).
+            let a_pt = [t_star - depth * uy - offset * ux, -depth - offset * uy];
+            let n = (ux * ux + uy * uy).sqrt();
+            let (nx, ny) = (ux / n, uy / n);
+            let along = (a_pt[0] - t_star) * nx + a_pt[1] * ny;
+            let b_pt = [a_pt[0] - 2.0 * along * nx, a_pt[1] - 2.0 * along * ny];
+            if b_pt[1] >= 0.0 {
+                continue;
+            }
+            let a = w(0.0, 1.0, a_pt[0], a_pt[1], 0.7);
+            let b = w(0.0, 1.0, b_pt[0], b_pt[1], 0.7);
+            let (r, count) = ties(
+                &a,
+                &b,
+                0.0,
+                1.0,
+                dist2([0.0, 0.0], a_pt),
+                dist2([0.0, 0.0], b_pt),
+            );
+            assert_eq!(count, 1, "depth {depth}, t* {t_star}");
+            assert!(
+                (r[0] - t_star).abs() < 1e-9 * (1.0 + depth),
+                "{} {t_star}",
+                r[0]
+            );
+            assert!(diff_at(&a, &b, r[0]).abs() < 1e-14 * (1.0 + depth));
         }
     }
 
