@@ -260,9 +260,6 @@ fn ties<T: Real>(a: &Window<T>, b: &Window<T>, lo: T, hi: T, ra0: T, rb0: T) -> 
     // g(t) = ra² - rb² - k² = g0 + g1 t; equation g² = 4 k² rb².
     let g0 = (delta - k) * (delta + k) + two * delta * rb0;
     let g1 = two * (bx - ax);
-    let qa = four * ((bx - ax) - k) * ((bx - ax) + k);
-    let qb = two * g0 * g1 + four * two * k * k * bx;
-    let qc = ((delta - k) * (sum0 + k)) * ((delta + k) * (sum0 - k));
     let mut roots = [T::zero(); 2];
     let mut n = 0;
     let len = hi - lo;
@@ -273,7 +270,6 @@ fn ties<T: Real>(a: &Window<T>, b: &Window<T>, lo: T, hi: T, ra0: T, rb0: T) -> 
             n += 1;
         }
     };
-    let scale = qa.abs().max(qb.abs()).max(qc.abs());
     if k == T::zero() {
         // Equal σ (one source reached around both sides of a vertex): the tie is the zero of
         // g = ra² - rb², linear in t. (The quadratic is g², whose double root rounds to
@@ -281,7 +277,12 @@ fn ties<T: Real>(a: &Window<T>, b: &Window<T>, lo: T, hi: T, ra0: T, rb0: T) -> 
         if g1 != T::zero() {
             push(-g0 / g1);
         }
-    } else if scale > T::zero() {
+    } else {
+        let qa = four * ((bx - ax) - k) * ((bx - ax) + k);
+        let qb = two * g0 * g1 + four * two * k * k * bx;
+        let qc = ((delta - k) * (sum0 + k)) * ((delta + k) * (sum0 - k));
+        // (All three zero, the sources and distances coincide: neither test passes.)
+        let scale = qa.abs().max(qb.abs()).max(qc.abs());
         if qa.abs() > scale * dg_core::epsilon::<T>() * lit::<T>(16.0) {
             let disc = qb * qb - qa * qc * four;
             if disc >= T::zero() {
