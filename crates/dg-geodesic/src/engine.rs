@@ -30,7 +30,7 @@ use dg_core::{Parallelism, Real, lit, to_f64};
 use rayon::prelude::*;
 
 use crate::api::{GeodesicOptions, GeodesicStats};
-use crate::geometry::{Frames, NONE, rel_tol};
+use crate::geometry::{Frames, NONE, Star, rel_tol};
 use crate::window::{Face, Side, Window, child, dist2, min_width, trim_by_endpoints, trim_pair};
 
 /// Width of a round, in mean edge lengths: the keys popped together lie within this of the
@@ -139,8 +139,9 @@ impl SharedDistances {
         ))
     }
 
-    /// Lowers `d(v)` to `d`; true if that decreased it (NaN is ignored, negative rounding
-    /// noise is clamped to zero).
+    /// Lowers `d(v)` to `d`; true if `d` is now at most the stored value, that is if it
+    /// lowered it or equals it (NaN is ignored, negative rounding noise is clamped to zero).
+    /// Every offer of the value a phase ends with returns true, whatever the order.
     #[inline(always)]
     fn lower<T: Real>(&self, v: u32, d: T) -> bool {
         let d = to_f64(d);
@@ -163,7 +164,7 @@ impl SharedDistances {
                 Err(now) => current = now,
             }
         }
-        false
+        bits == current
     }
 
     fn into_vec<T: Real>(self) -> Vec<T> {
@@ -211,8 +212,9 @@ struct PieceOutput<T> {
     group_start: [u32; INSERT_GROUPS + 1],
     /// The emptied window lists of the crossed vertices, for reuse.
     emptied: Vec<(u32, Vec<Window<T>>)>,
-    /// Pseudo-sources whose distance this piece lowered.
-    lowered: Vec<u32>,
+    /// Pseudo-sources whose distance this piece lowered or met, with the value and its
+    /// arrival.
+    lowered: Vec<(u32, T, Arrival<T>)>,
     /// Windows propagated (only when kept).
     kept: Vec<Window<T>>,
     stats: GeodesicStats,
@@ -248,7 +250,8 @@ impl<T> PieceOutput<T> {
 /// windows cross the faces opposite it (with the best rays of those edges).
 struct Task<'b, T> {
     vertex: u32,
-    emit: Option<T>,
+    /// Emit with this `σ` and arrival.
+    emit: Option<(T, Arrival<T>)>,
     windows: Vec<Window<T>>,
     barriers: &'b mut [Barrier<T>],
 }
@@ -266,6 +269,10 @@ pub(crate) struct Run<'a, T> {
     dist: SharedDistances,
     /// Distance at the last emission of every vertex.
     emitted: Vec<T>,
+    /// How the path of every pseudo-source's distance arrives (see [`Arrival`]).
+    arrival: Vec<Arrival<T>>,
+    /// The round in which `arrival` was last set.
+    arrival_round: Vec<usize>,
     /// Key of the last emission entry queued for every vertex.
     queued: Vec<u64>,
     /// Pending windows of every vertex: those on the edges opposite it.
@@ -318,6 +325,8 @@ impl<'a, T: Real> Run<'a, T> {
             group_size: nv.div_ceil(INSERT_GROUPS).max(1).next_power_of_two(),
             dist: SharedDistances::new(nv),
             emitted: vec![inf; nv],
+            arrival: vec![Arrival::unknown(); nv],
+            arrival_round: vec![usize::MAX; nv],
             queued: vec![u64::MAX; nv],
             pending: (0..nv).map(|_| Vec::new()).collect(),
             pkey: vec![u64::MAX; nv],
@@ -484,7 +493,7 @@ impl<'a, T: Real> Run<'a, T> {
         for &(v, sigma) in &self.emits {
             tasks.push(Task {
                 vertex: v,
-                emit: Some(sigma),
+                emit: Some((sigma, self.arrival[v as usize])),
                 windows: Vec::new(),
                 barriers: &mut [],
             });
@@ -518,7 +527,7 @@ impl<'a, T: Real> Run<'a, T> {
         let cross = |(piece, out): (&mut [Task<'_, T>], &mut PieceOutput<T>)| {
             for task in piece.iter_mut() {
                 match task.emit {
-                    Some(sigma) => emit_vertex(&ctx, task.vertex, sigma, out),
+                    Some((sigma, arrival)) => emit_vertex(&ctx, task.vertex, sigma, arrival, out),
                     None => {
                         cross_vertex(&ctx, task, out);
                         let mut list = std::mem::take(&mut task.windows);
@@ -562,10 +571,16 @@ impl<'a, T: Real> Run<'a, T> {
                     pool.push(list);
                 }
             }
-            for &v in &piece.lowered {
+            for &(v, offered, arrival) in &piece.lowered {
                 let vi = v as usize;
                 let d = self.dist.get::<T>(v);
                 let key = key_of(d);
+                // The arrival of the distance the phase ended with: the first offer of that
+                // value in task order (every such offer is listed, see `lower`).
+                if key_of(offered) == key && self.arrival_round[vi] != self.stats.rounds {
+                    self.arrival_round[vi] = self.stats.rounds;
+                    self.arrival[vi] = arrival;
+                }
                 if d < self.emitted[vi] - self.tol * conn.vscale[vi]
                     && d <= self.max_distance
                     && self.queued[vi] != key
@@ -891,39 +906,199 @@ fn corner_of<T: Real>(bary: [T; 3], small: T) -> Option<usize> {
     Some(k)
 }
 
-/// Lowers `d(v)`, noting pseudo-sources whose distance dropped.
+/// Lowers `d(v)`, noting the pseudo-sources whose distance dropped (or was met again) with
+/// the direction in which the path of `d` arrives (`arrival`, evaluated only then).
 #[inline(always)]
-fn lower<T: Real>(ctx: &Context<'_, T>, v: u32, d: T, out: &mut PieceOutput<T>) {
+fn lower<T: Real>(
+    ctx: &Context<'_, T>,
+    v: u32,
+    d: T,
+    arrival: impl FnOnce() -> Arrival<T>,
+    out: &mut PieceOutput<T>,
+) {
     if ctx.dist.lower(v, d) && ctx.conn.pseudo[v as usize] {
-        out.lowered.push(v);
+        out.lowered.push((v, d, arrival()));
     }
 }
 
-/// Emits windows from vertex `v` with `σ` into the faces beyond its 1-ring.
-fn emit_vertex<T: Real>(ctx: &Context<'_, T>, v: u32, sigma: T, out: &mut PieceOutput<T>) {
+/// Where the path of a vertex distance comes from: the direction from the vertex back along
+/// its last segment, `dir` in the frame of the vertex's outgoing half-edge at `slot` of
+/// [`Frames::vout`] (`x` along it, `y` to its left, into its face); `slot = NONE`: unknown.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Arrival<T> {
+    slot: u32,
+    dir: [T; 2],
+}
+
+impl<T: Real> Arrival<T> {
+    fn unknown() -> Self {
+        Self {
+            slot: NONE,
+            dir: [T::zero(); 2],
+        }
+    }
+
+    /// Arrival at the ends of a window's half-edge `h` (`start`: at its start, else at its
+    /// end), from the window's source image.
+    #[inline(always)]
+    fn at_end(conn: &Frames<T>, w: &Window<T>, start: bool) -> Self {
+        if w.he == NONE {
+            return Self::unknown();
+        }
+        let e = conn.he[w.he as usize];
+        if start {
+            Self {
+                slot: conn.he[Frames::<T>::next(w.he) as usize].slot,
+                dir: [w.sx, w.sy],
+            }
+        } else if e.twin != NONE {
+            Self {
+                slot: conn.he[Frames::<T>::next(e.twin) as usize].slot,
+                dir: [e.len - w.sx, -w.sy],
+            }
+        } else {
+            Self::unknown()
+        }
+    }
+}
+
+/// Emits windows from vertex `v` with `σ` into the faces beyond its 1-ring: all of them,
+/// or, when the direction in which the path of `σ` arrives is known, only the parts that a
+/// shortest path through `v` can continue into (see [`continuations`]).
+fn emit_vertex<T: Real>(
+    ctx: &Context<'_, T>,
+    v: u32,
+    sigma: T,
+    arrival: Arrival<T>,
+    out: &mut PieceOutput<T>,
+) {
     let conn = ctx.conn;
     out.stats.pseudo_sources += 1;
-    for &h_in in conn.out(v as usize) {
+    let vi = v as usize;
+    let first = conn.vstart[vi] as usize;
+    let end = conn.vstart[vi + 1] as usize;
+    let turns = (arrival.slot != NONE && sigma > T::zero())
+        .then(|| continuations(conn, vi, arrival, ctx.tol))
+        .flatten();
+    for (m, &h_in) in conn.out(vi).iter().enumerate() {
         // h_in: v -> a, h_opp: a -> b, h_back: b -> v.
         let h_opp = Frames::<T>::next(h_in);
         let h_back = Frames::<T>::prev(h_in);
         let e_in = conn.he[h_in as usize];
         let e_back = conn.he[h_back as usize];
-        lower(ctx, e_in.end, sigma + e_in.len, out);
-        lower(ctx, e_back.start, sigma + e_back.len, out);
         let e = conn.he[h_opp as usize];
+        // (Arrivals: at `a`, from `v` at the corner of the frame of `a -> b`; at `b`, along
+        // `b -> v`.)
+        lower(
+            ctx,
+            e_in.end,
+            sigma + e_in.len,
+            || Arrival {
+                slot: e_back.slot,
+                dir: [e.cx, e.cy],
+            },
+            out,
+        );
+        lower(
+            ctx,
+            e_back.start,
+            sigma + e_back.len,
+            || Arrival {
+                slot: e_in.slot,
+                dir: [T::one(), T::zero()],
+            },
+            out,
+        );
         if e.twin == NONE {
             continue;
         }
-        let w = Window::new(
-            e.twin,
-            T::zero(),
-            conn.he[e.twin as usize].len,
-            e.len - e.cx,
-            -e.cy,
-            sigma,
-        );
-        offer(ctx, w, out);
+        let lt = conn.he[e.twin as usize].len;
+        let (sx, sy) = (e.len - e.cx, -e.cy);
+        let Some(turns) = turns else {
+            offer(ctx, Window::new(e.twin, T::zero(), lt, sx, sy, sigma), out);
+            continue;
+        };
+        // The face spans the angles `[a0, a0 + α]` around `v`.
+        let a0 = conn.star_angle[first + m];
+        let alpha = if first + m + 1 < end {
+            conn.star_angle[first + m + 1]
+        } else {
+            conn.theta[vi]
+        } - a0;
+        for [lo, hi] in turns {
+            let (t0, t1) = ((lo - a0).max(T::zero()), (hi - a0).min(alpha));
+            // (Skips empty and NaN ranges.)
+            if t0.partial_cmp(&t1).is_none_or(|o| o == Ordering::Greater) {
+                continue;
+            }
+            // The rays at `t` from `v -> a` meet `a -> b` at `x(t)` from `a`, which is
+            // `lt - x(t)` on the twin (from `b`).
+            let b0 = if t1 >= alpha {
+                T::zero()
+            } else {
+                lt - ray_hit(e.cx, e.cy, e.len, t1)
+            };
+            let b1 = if t0 <= T::zero() {
+                lt
+            } else {
+                lt - ray_hit(e.cx, e.cy, e.len, t0)
+            };
+            let (b0, b1) = (b0.max(T::zero()), b1.min(lt));
+            if b0 < b1 {
+                offer(ctx, Window::new(e.twin, b0, b1, sx, sy, sigma), out);
+            }
+        }
+    }
+}
+
+/// The directions in which a shortest path that arrives at pseudo-source `v` as `arrival`
+/// can go on, as ranges of angles around `v` (from its first outgoing half-edge, within
+/// `[0, Θ]`; empty ranges have `lo > hi`), or `None` if `v`'s star is not one range of
+/// angles. A shortest path through `v` turns by at least `π` on each side: where it turns
+/// by less on one side, cutting that corner (inside the flat star) shortens it. So for the
+/// arrival at angle `ψ` it goes on within `[ψ + π, ψ + Θ − π]` (modulo `Θ`) at an interior
+/// vertex, and outside `(ψ − π, ψ + π)` at a boundary vertex. The other directions are those
+/// of the rays passing beside `v`, which the windows through `v`'s faces carry up to these
+/// bounds exactly; the slack absorbs the rounding of the angles.
+fn continuations<T: Real>(
+    conn: &Frames<T>,
+    v: usize,
+    arrival: Arrival<T>,
+    tol: T,
+) -> Option<[[T; 2]; 3]> {
+    let [x, y] = arrival.dir;
+    let psi = conn.star_angle[arrival.slot as usize] + y.atan2(x);
+    let full = conn.theta[v];
+    let pi = T::pi();
+    let slack = tol * lit::<T>(1e3);
+    let inf = lit::<T>(f64::INFINITY);
+    let empty = [inf, -inf];
+    match conn.star[v] {
+        Star::Unordered => None,
+        Star::Cycle => {
+            // `[lo, hi]` is shorter than `Θ`, so it and its copies shifted by `±Θ` meet
+            // `[0, Θ]` in at most two ranges.
+            let (lo, hi) = (psi + pi - slack, psi + full - pi + slack);
+            Some([-full, T::zero(), full].map(|shift| [lo + shift, hi + shift]))
+        }
+        Star::Chain => Some([[-inf, psi - pi + slack], [psi + pi - slack, inf], empty]),
+    }
+}
+
+/// Where the ray from the corner `(cx, cy)` of the frame of an edge of length `l`, at angle
+/// `t` counter-clockwise from the direction to the edge's start, meets the edge (clamped to
+/// it).
+#[inline]
+fn ray_hit<T: Real>(cx: T, cy: T, l: T, t: T) -> T {
+    let (sin, cos) = t.sin_cos();
+    // The ray's direction is `(-cx, -cy)` turned by `t`; it meets `y = 0` at
+    // `cx + cy (cy sin − cx cos) / (cx sin + cy cos)`.
+    let den = cx * sin + cy * cos;
+    if den > T::zero() {
+        let x = cx + cy * (cy * sin - cx * cos) / den;
+        x.max(T::zero()).min(l)
+    } else {
+        l
     }
 }
 
@@ -946,7 +1121,7 @@ fn emit_point<T: Real>(
     points.push(FacePoint { face, p, bary });
     for (i, c) in corners.iter().enumerate() {
         let v = conn.faces[face as usize][i];
-        lower(ctx, v, dist2(p, *c), out);
+        lower(ctx, v, dist2(p, *c), Arrival::unknown, out);
     }
     for i in 0..3u32 {
         let h = h0 + i;
@@ -996,10 +1171,12 @@ fn offer<T: Real>(ctx: &Context<'_, T>, w: Window<T>, out: &mut PieceOutput<T>) 
     out.stats.windows_created += 1;
     let reach = w.reach_tol(ctx.tol, l);
     if w.b0 <= reach {
-        lower(ctx, e.start, w.dist_at(T::zero()), out);
+        let arrival = || Arrival::at_end(ctx.conn, &w, true);
+        lower(ctx, e.start, w.dist_at(T::zero()), arrival, out);
     }
     if w.b1 >= l - reach {
-        lower(ctx, e.end, w.dist_at(l), out);
+        let arrival = || Arrival::at_end(ctx.conn, &w, false);
+        lower(ctx, e.end, w.dist_at(l), arrival, out);
     }
     if e.tiny {
         // A degenerate edge: the rays through it (at most `√ε L` wide) are replaced by the
@@ -1151,7 +1328,13 @@ fn cross_vertex<T: Real>(ctx: &Context<'_, T>, task: &mut Task<'_, T>, out: &mut
             crossings.push((xc, dc));
             let reach = w.reach_tol(ctx.tol, e.len);
             if xc >= w.b0 - reach && xc <= w.b1 + reach {
-                lower(ctx, c, dc, out);
+                // (Back from `c` to where the ray enters, in the frame of `c -> start`:
+                // the dot and cross products of `start - c` and `(xc, 0) - c`.)
+                let arrival = || Arrival {
+                    slot: e.slot,
+                    dir: [e.cx * (e.cx - xc) + e.cy * e.cy, e.cy * xc],
+                };
+                lower(ctx, c, dc, arrival, out);
                 if dc < b.dist {
                     *b = Barrier {
                         z: xc.max(w.b0).min(w.b1),
@@ -1276,10 +1459,12 @@ fn finish_child<T: Real>(
         // Boundary edge or degenerate width: only the covered endpoints learn a distance.
         let reach = w.reach_tol(ctx.tol, l);
         if w.b0 <= reach {
-            lower(ctx, p, w.dist_at(T::zero()), out);
+            let arrival = || Arrival::at_end(ctx.conn, &w, true);
+            lower(ctx, p, w.dist_at(T::zero()), arrival, out);
         }
         if w.b1 >= l - reach {
-            lower(ctx, q, w.dist_at(l), out);
+            let arrival = || Arrival::at_end(ctx.conn, &w, false);
+            lower(ctx, q, w.dist_at(l), arrival, out);
         }
         if w.he != NONE {
             out.stats.windows_pruned += 1;

@@ -62,11 +62,33 @@ pub(crate) struct Frames<T> {
     pub vout: Vec<u32>,
     /// True for vertices that emit pseudo-sources (see [`is_pseudo_source`]).
     pub pseudo: Vec<bool>,
+    /// Angle at which each slot of [`Frames::vout`] leaves its vertex, counter-clockwise from
+    /// the vertex's first outgoing half-edge (the sum of the corner angles before it).
+    pub star_angle: Vec<T>,
+    /// Angle sum of every vertex (the sum of its corner angles).
+    pub theta: Vec<T>,
+    /// How the faces around every pseudo-source follow each other, where its emission can
+    /// be restricted to the directions its paths continue in (see [`Star`]).
+    pub star: Vec<Star>,
     /// Smallest positive incident edge length of every vertex (scale of its tolerances; 1
     /// if it has none).
     pub vscale: Vec<T>,
     /// Mean edge length (over the half-edges; 1 for a mesh without faces).
     pub mean_length: T,
+}
+
+/// The faces around a vertex, in the order of [`Frames::vout`], when they can be measured as
+/// one range of angles (face `m` spans `[star_angle[m], star_angle[m + 1]]`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Star {
+    /// Not a pseudo-source, or its angles are not one range (a non-manifold or degenerate
+    /// star): it emits into all its faces.
+    Unordered,
+    /// An interior vertex whose faces close up: angles are taken modulo the angle sum.
+    Cycle,
+    /// A boundary vertex whose faces run from one boundary edge to the other: angles from
+    /// 0 to the angle sum.
+    Chain,
 }
 
 /// Relative tolerance used everywhere: `0.01 √ε` (≈1.5e-10 for f64, ≈3.5e-6 for f32).
@@ -136,6 +158,9 @@ impl<T: Real> Frames<T> {
         let mut vout = Vec::with_capacity(nh);
         vstart.push(0u32);
         let mut pseudo = Vec::with_capacity(n_vertices);
+        let mut star_angle = Vec::with_capacity(nh);
+        let mut theta = Vec::with_capacity(n_vertices);
+        let mut star = Vec::with_capacity(n_vertices);
         let mut vscale = Vec::with_capacity(n_vertices);
         for v in 0..n_vertices {
             let vid = VertexId(v as u32);
@@ -152,10 +177,34 @@ impl<T: Real> Frames<T> {
             let degenerate = out.iter().any(|h| {
                 is_degenerate_edge(geometry, *h) || is_degenerate_edge(geometry, h.prev())
             });
-            pseudo.push(
-                degenerate
-                    || is_pseudo_source(geometry.angle_sum(vid), topology.is_boundary_vertex(vid)),
-            );
+            let boundary = topology.is_boundary_vertex(vid);
+            let is_pseudo = degenerate || is_pseudo_source(geometry.angle_sum(vid), boundary);
+            pseudo.push(is_pseudo);
+            let mut sum = T::zero();
+            for h in out {
+                star_angle.push(sum);
+                sum += geometry.corner_angle(*h);
+            }
+            theta.push(sum);
+            // The face after that of `v -> a` (counter-clockwise) is the twin of the face's
+            // edge `b -> v`: all around (a cycle) or from a boundary edge to the other (a
+            // chain).
+            let n = out.len();
+            let follows = |m: usize| topology.twin(out[m].prev()) == Some(out[(m + 1) % n]);
+            let kind = if !is_pseudo || degenerate || n == 0 {
+                Star::Unordered
+            } else if !boundary && (0..n).all(follows) {
+                Star::Cycle
+            } else if boundary
+                && topology.twin(out[0]).is_none()
+                && topology.twin(out[n - 1].prev()).is_none()
+                && (0..n - 1).all(follows)
+            {
+                Star::Chain
+            } else {
+                Star::Unordered
+            };
+            star.push(kind);
             let mut s = T::max_value().unwrap_or(T::one());
             for h in out {
                 for l in [geometry.length(*h), geometry.length(h.prev())] {
@@ -184,6 +233,9 @@ impl<T: Real> Frames<T> {
             vstart,
             vout,
             pseudo,
+            star_angle,
+            theta,
+            star,
             vscale,
         }
     }

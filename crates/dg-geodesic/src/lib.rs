@@ -61,7 +61,17 @@
 //!
 //! Saddle vertices (angle sum > 2π) and reflex boundary vertices (angle sum > π) become
 //! pseudo-sources (`σ = d(v)`) once their distance is settled; at flat and convex vertices no
-//! shortest path bends, so they emit nothing. The working memory is the pending windows only
+//! shortest path bends, so they emit nothing. A pseudo-source emits only in the directions
+//! in which a shortest path through it can go on: one that turns by less than π on either
+//! side is shortened by cutting that corner inside the (flat) star of the vertex, so beyond
+//! a saddle whose path arrives at angle `ψ` (around the vertex, of angle sum `Θ`) the windows
+//! cover only `[ψ + π, ψ + Θ − π]`, a wedge as wide as the angle excess, and beyond a reflex
+//! boundary vertex the directions at least π from `ψ`. The other directions are carried by
+//! the windows passing beside the vertex, up to the same bounds. The arrival of a distance
+//! is kept with it (the direction back along the last segment, from the first offer of the
+//! final value in task order, so it does not depend on the number of threads); vertex
+//! sources, vertices reached from a point source and stars that are not one fan of faces
+//! emit in every direction. The working memory is the pending windows only
 //! ([`GeodesicStats::peak_windows`], ~48 bytes each for `f64`) plus `O(V + F)`.
 //!
 //! # Parallel rounds

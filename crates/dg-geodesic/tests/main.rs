@@ -1,5 +1,6 @@
 //! Integration tests of dg-geodesic (one test binary).
 
+mod bends;
 mod common;
 mod degenerate;
 mod errors;
