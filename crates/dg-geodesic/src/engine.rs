@@ -31,7 +31,9 @@ use rayon::prelude::*;
 
 use crate::api::{GeodesicOptions, GeodesicStats};
 use crate::geometry::{Frames, NONE, Star, rel_tol};
-use crate::window::{Face, Side, Window, child, dist2, min_width, trim_by_endpoints, trim_pair};
+use crate::window::{
+    Face, Side, Window, at_least, at_most, child, dist2, min_width, trim_by_endpoints, trim_pair,
+};
 
 /// Width of a round, in mean edge lengths: the keys popped together lie within this of the
 /// smallest.
@@ -804,7 +806,7 @@ impl<'s, T: Real> Inserter<'s, T> {
     }
 
     /// Trims `w` by its edge's endpoints and appends it to the pending windows of `c`.
-    #[inline]
+    #[inline(always)]
     fn insert(&mut self, ctx: &Context<'_, T>, c: u32, mut w: Window<T>) {
         let Some(min) = admit(ctx, &mut w) else {
             self.pruned += 1;
@@ -978,7 +980,7 @@ fn emit_vertex<T: Real>(
     let first = conn.vstart[vi] as usize;
     let end = conn.vstart[vi + 1] as usize;
     let turns = (arrival.slot != NONE && sigma > T::zero())
-        .then(|| continuations(conn, vi, arrival, ctx.tol))
+        .then(|| continuations(conn, vi, arrival))
         .flatten();
     for (m, &h_in) in conn.out(vi).iter().enumerate() {
         // h_in: v -> a, h_opp: a -> b, h_back: b -> v.
@@ -1060,17 +1062,16 @@ fn emit_vertex<T: Real>(
 /// vertex, and outside `(ψ − π, ψ + π)` at a boundary vertex. The other directions are those
 /// of the rays passing beside `v`, which the windows through `v`'s faces carry up to these
 /// bounds exactly; the slack absorbs the rounding of the angles.
-fn continuations<T: Real>(
-    conn: &Frames<T>,
-    v: usize,
-    arrival: Arrival<T>,
-    tol: T,
-) -> Option<[[T; 2]; 3]> {
+fn continuations<T: Real>(conn: &Frames<T>, v: usize, arrival: Arrival<T>) -> Option<[[T; 2]; 3]> {
     let [x, y] = arrival.dir;
     let psi = conn.star_angle[arrival.slot as usize] + y.atan2(x);
     let full = conn.theta[v];
     let pi = T::pi();
-    let slack = tol * lit::<T>(1e3);
+    // The rounding of the angles (a sum of corner angles and an `atan2`), not a tolerance
+    // on distances: the windows beside `v` end on the same rays up to that rounding, and
+    // a wider slack leaves overlaps with them that are checked at every later edge. (A
+    // vertex in a gap of this width is still reached, within the reach tolerance.)
+    let slack = dg_core::epsilon::<T>() * lit::<T>(64.0) * (full + pi);
     let inf = lit::<T>(f64::INFINITY);
     let empty = [inf, -inf];
     match conn.star[v] {
@@ -1337,7 +1338,7 @@ fn cross_vertex<T: Real>(ctx: &Context<'_, T>, task: &mut Task<'_, T>, out: &mut
                 lower(ctx, c, dc, arrival, out);
                 if dc < b.dist {
                     *b = Barrier {
-                        z: xc.max(w.b0).min(w.b1),
+                        z: at_most(at_least(xc, w.b0), w.b1),
                         dist: dc,
                         owner: w.id,
                     };
@@ -1379,10 +1380,10 @@ fn propagate<T: Real>(
     };
     // Rays entering at u <= xc leave through (c, a), the others through (b, c); the
     // clip (the best ray to c through this edge) bounds both sides.
-    let (mut hi, mut lo) = (w.b1.min(xc), w.b0.max(xc));
+    let (mut hi, mut lo) = (at_most(xc, w.b1), at_least(xc, w.b0));
     if let Some(z) = clip {
-        hi = hi.min(z);
-        lo = lo.max(z);
+        hi = at_most(z, hi);
+        lo = at_least(z, lo);
     }
     // (A side whose interval is empty is skipped before its edge is read.)
     if w.b0 <= hi {
@@ -1445,7 +1446,7 @@ fn cross_side<T: Real>(
 }
 
 /// Finishes a child window whose edge runs from `p` to `q` (in the child's orientation).
-#[inline]
+#[inline(always)]
 fn finish_child<T: Real>(
     ctx: &Context<'_, T>,
     w: Window<T>,

@@ -86,6 +86,19 @@ impl<T: Real> Window<T> {
     }
 }
 
+/// `x`, or `hi` if `x` is larger or NaN. (One `minsd`: `f64::min` also guards a NaN `hi`,
+/// which costs four more instructions on every clamp of the hot path.)
+#[inline(always)]
+pub(crate) fn at_most<T: Real>(x: T, hi: T) -> T {
+    if x < hi { x } else { hi }
+}
+
+/// `x`, or `lo` if `x` is smaller or NaN (see [`at_most`]).
+#[inline(always)]
+pub(crate) fn at_least<T: Real>(x: T, lo: T) -> T {
+    if x > lo { x } else { lo }
+}
+
 /// Euclidean distance of two points of the plane.
 #[inline(always)]
 pub(crate) fn dist2<T: Real>(a: [T; 2], b: [T; 2]) -> T {
@@ -193,7 +206,7 @@ pub(crate) fn trim_by_endpoints<T: Real>(
             let r = dist2([w.sx, w.sy], [T::zero(), T::zero()]);
             let x = (r - c) * (r + c) / den;
             if x.is_finite() {
-                w.b0 = x.max(w.b0).min(w.b1);
+                w.b0 = at_most(at_least(x, w.b0), w.b1);
                 // D(b0) = dp + b0 at the new end.
                 if dq + (l - w.b0) < dp + w.b0 - tol {
                     return None;
@@ -209,7 +222,7 @@ pub(crate) fn trim_by_endpoints<T: Real>(
             let r = dist2([sxm, w.sy], [T::zero(), T::zero()]);
             let y = (r - c) * (r + c) / den;
             if y.is_finite() {
-                w.b1 = (l - y).max(w.b0).min(w.b1);
+                w.b1 = at_most(at_least(l - y, w.b0), w.b1);
                 if dp + w.b1 < dq + (l - w.b1) - tol {
                     return None;
                 }
@@ -331,7 +344,7 @@ fn ties<T: Real>(a: &Window<T>, b: &Window<T>, lo: T, hi: T, ra0: T, rb0: T) -> 
             if !nx.is_finite() {
                 break;
             }
-            x = nx.max(lo).min(hi);
+            x = at_most(at_least(nx, lo), hi);
             // Newton's error after a step δ is at most |f''| δ² / (2 |f'|), and |f''| <=
             // 1/ra + 1/rb (the curvatures of the two cones along the edge): a second step
             // below the rounding of x is skipped. (Multiplied out by ra rb.)
@@ -363,8 +376,8 @@ pub(crate) fn trim_pair<T: Real>(
     old_pending: bool,
     tol: T,
 ) -> (bool, bool) {
-    let lo = new.b0.max(old.b0);
-    let hi = new.b1.min(old.b1);
+    let lo = at_least(new.b0, old.b0);
+    let hi = at_most(new.b1, old.b1);
     if lo > hi {
         return (true, true);
     }
@@ -373,7 +386,7 @@ pub(crate) fn trim_pair<T: Real>(
     // and what a check could cut is no wider than the overlap. (A window mostly covered by
     // the other is still checked: it may be a duplicate.)
     let width = hi - lo;
-    if width < tol * lit::<T>(SLIVER) && width + width < (new.b1 - new.b0).min(old.b1 - old.b0) {
+    if width < tol * lit::<T>(SLIVER) && width + width < at_most(new.b1 - new.b0, old.b1 - old.b0) {
         return (true, true);
     }
     let tie = tol * lit::<T>(1e-2);
@@ -440,10 +453,13 @@ pub(crate) fn trim_pair<T: Real>(
         if w.sx > lo && w.sx < hi {
             w.sigma - w.sy
         } else {
-            w.sigma + r_lo.min(r_hi)
+            w.sigma + at_most(r_lo, r_hi)
         }
     };
-    let (n_max, o_max) = (new.sigma + ra_lo.max(ra_hi), old.sigma + rb_lo.max(rb_hi));
+    let (n_max, o_max) = (
+        new.sigma + at_least(ra_lo, ra_hi),
+        old.sigma + at_least(rb_lo, rb_hi),
+    );
     let old_can_beat = lower(old, rb_lo, rb_hi) < n_max + tie;
     let new_can_beat = old_pending && lower(new, ra_lo, ra_hi) < o_max - tol;
     if !old_can_beat && !new_can_beat {
@@ -573,7 +589,7 @@ pub(crate) fn child<T: Real>(
         if den.abs() > T::zero() {
             let t = sy * u / den;
             if t.is_finite() {
-                return t.max(T::zero()).min(T::one());
+                return at_most(at_least(t, T::zero()), T::one());
             }
         }
         T::one()
@@ -581,7 +597,7 @@ pub(crate) fn child<T: Real>(
     let (t0, t1) = (exit(lo), exit(hi));
     let [dx, dy] = dir;
     let nsx = sx * dx + sy * dy;
-    let nsy = (dx * sy - dy * sx).min(T::zero());
+    let nsy = at_most(dx * sy - dy * sx, T::zero());
     Some(match side {
         Side::Start => [t0 * lout, t1 * lout, nsx, nsy],
         Side::End => [
