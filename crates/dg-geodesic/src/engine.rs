@@ -1203,8 +1203,8 @@ fn admit<T: Real>(ctx: &Context<'_, T>, w: &mut Window<T>) -> Option<T> {
 struct Scratch<T> {
     /// Indices of the sweep's open windows.
     active: Vec<usize>,
-    /// Where each window's ray to the opposite corner crosses its edge, and the distance it
-    /// carries there.
+    /// Where each window of one edge has its ray to the opposite corner cross the edge, and
+    /// the distance it carries there.
     crossings: Vec<(T, T)>,
     /// Sort keys of the pending windows (see [`order_key`]).
     keys: Vec<u128>,
@@ -1284,7 +1284,8 @@ fn sweep<T: Real>(ws: &mut [Window<T>], tol: T, active: &mut Vec<usize>) -> usiz
 }
 
 /// Crosses the pending windows of a popped vertex `c`: per edge opposite `c`, the pairwise
-/// sweep, then `d(c)` and the best ray to `c`; then every survivor crosses its face.
+/// sweep, then `d(c)` and the best ray to `c` through that edge, then every survivor of the
+/// edge crosses its face.
 fn cross_vertex<T: Real>(ctx: &Context<'_, T>, task: &mut Task<'_, T>, out: &mut PieceOutput<T>) {
     let conn = ctx.conn;
     let c = task.vertex;
@@ -1308,7 +1309,6 @@ fn cross_vertex<T: Real>(ctx: &Context<'_, T>, task: &mut Task<'_, T>, out: &mut
     );
     let ws = &mut scratch.sorted;
     let crossings = &mut scratch.crossings;
-    crossings.clear();
     let mut i = 0;
     while i < ws.len() {
         let h = ws[i].he;
@@ -1318,7 +1318,10 @@ fn cross_vertex<T: Real>(ctx: &Context<'_, T>, task: &mut Task<'_, T>, out: &mut
         }
         let e = conn.he[h as usize];
         out.stats.windows_pruned += sweep(&mut ws[i..j], ctx.tol * e.len, &mut scratch.active);
+        // The best ray to `c` through this edge, then every survivor crosses the face (the
+        // best ray of an edge depends only on the windows of that edge).
         let b = &mut task.barriers[(e.slot - slot0) as usize];
+        crossings.clear();
         for w in ws[i..j].iter() {
             if w.he == NONE {
                 crossings.push((T::zero(), T::zero()));
@@ -1345,18 +1348,18 @@ fn cross_vertex<T: Real>(ctx: &Context<'_, T>, task: &mut Task<'_, T>, out: &mut
                 }
             }
         }
+        let b = *b;
+        for (w, &(xc, dc)) in ws[i..j].iter().zip(crossings.iter()) {
+            if w.he == NONE {
+                continue;
+            }
+            let clip = (b.owner != w.id && dc >= b.dist).then_some(b.z);
+            propagate(ctx, w, xc, clip, out);
+            if ctx.keep {
+                out.kept.push(*w);
+            }
+        }
         i = j;
-    }
-    for (w, &(xc, dc)) in ws.iter().zip(crossings.iter()) {
-        if w.he == NONE {
-            continue;
-        }
-        let b = task.barriers[(conn.he[w.he as usize].slot - slot0) as usize];
-        let clip = (b.owner != w.id && dc >= b.dist).then_some(b.z);
-        propagate(ctx, w, xc, clip, out);
-        if ctx.keep {
-            out.kept.push(*w);
-        }
     }
     out.scratch = scratch;
 }
