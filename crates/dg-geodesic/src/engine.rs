@@ -828,7 +828,10 @@ impl<'s, T: Real> Inserter<'s, T> {
         self.inserted += 1;
         if key < self.pkey[i] {
             self.pkey[i] = key;
-            self.lowered.push(i as u32);
+            // (A vertex's windows tend to arrive together: repeats in a row are skipped.)
+            if self.lowered.last() != Some(&(i as u32)) {
+                self.lowered.push(i as u32);
+            }
         }
     }
 
@@ -838,11 +841,11 @@ impl<'s, T: Real> Inserter<'s, T> {
         (self.touched, self.inserted, self.pruned, self.lowered)
     }
 
-    /// Queues the vertices whose smallest pending key dropped in this phase, one entry each
-    /// (a key that drops several times in a phase would otherwise leave stale entries).
+    /// Queues the vertices whose smallest pending key dropped in this phase, with their key
+    /// at the end of the phase. A vertex listed twice gets two equal entries; the pop that
+    /// takes the first clears its key, so the second is dropped as stale (cheaper than
+    /// sorting the list to remove the repeats).
     fn queue_lowered(&mut self) {
-        self.lowered.sort_unstable();
-        self.lowered.dedup();
         let shift = self.group_size.trailing_zeros();
         for &i in &self.lowered {
             let group = (i as usize) >> shift;
