@@ -393,9 +393,10 @@ pub(crate) fn trim_pair<T: Real>(
     let new_shorter = |w: &mut Window<T>| !old_pending || cut_ends(w, lo, hi, &[lo, hi], &[true]);
     let old_shorter = |w: &mut Window<T>| cut_ends(w, lo, hi, &[lo, hi], &[true]);
     // `D_b(x) - D_a(x) >= σ_b - σ_a - |s_b - s_a|` everywhere (the triangle inequality): when
-    // that bound is about zero, the cones touch along a ray and `b` is nowhere shorter. This
-    // is the usual pair of a pseudo-source's window and the window whose ray through that
-    // vertex set its distance; the overlap is cut from `b` without locating the tangency.
+    // that bound is about zero, the cones touch along a ray and `b` is nowhere shorter: a
+    // pseudo-source's window and the window whose ray through that vertex set its distance
+    // (rare now that pseudo-sources emit only into their wedge, but exact whenever it
+    // happens); the overlap is cut from `b` without locating the tangency.
     let gap = dist2([new.sx, new.sy], [old.sx, old.sy]);
     let touch = -(tie * lit::<T>(0.5));
     if (new.sigma - old.sigma) - gap >= touch {
