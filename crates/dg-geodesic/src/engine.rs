@@ -1480,3 +1480,81 @@ fn finish_child<T: Real>(
     }
     offer(ctx, w, out);
 }
+
+#[cfg(test)]
+mod tests {
+    use dg_core::{Real, Vector3, epsilon, lit, to_f64};
+    use dg_mesh::generators::{Jitter, planar_grid, torus_with};
+    use dg_mesh::{IntrinsicGeometry, TriMesh};
+
+    use super::*;
+
+    /// Distances and windows created from `sources`, with the frames as given.
+    fn run<T: Real>(frames: &Frames<T>, sources: &[u32]) -> (Vec<T>, usize) {
+        let options = GeodesicOptions::default();
+        let out = Run::new(frames, &options).execute(sources, &[]);
+        (out.dist, out.stats.windows_created)
+    }
+
+    /// A height field over a square: saddles inside, and boundary vertices whose angle sum
+    /// exceeds π.
+    fn bumpy_square<T: Real>() -> TriMesh<T> {
+        let flat = planar_grid::<T>(14, 14, T::one(), T::one()).expect("grid");
+        let p = flat
+            .positions()
+            .iter()
+            .map(|q| {
+                let (x, y) = (to_f64(q.x), to_f64(q.y));
+                let z =
+                    0.08 * (9.0 * x).sin() * (7.0 * y + 1.0).cos() + 0.03 * (23.0 * x * y).sin();
+                Vector3::new(q.x, q.y, lit::<T>(z))
+            })
+            .collect();
+        TriMesh::try_new(p, flat.faces().to_vec()).expect("height field")
+    }
+
+    /// Emitting pseudo-sources only into their wedge gives the distances of emitting into
+    /// every face (both are exact), with fewer windows.
+    fn wedges_are_exact<T: Real>() {
+        let torus = torus_with::<T>(lit(1.0), lit(0.45), 30, 14, &Jitter::new(0.3, 7)).unwrap();
+        for mesh in [torus, bumpy_square::<T>()] {
+            let geometry = IntrinsicGeometry::new(&mesh);
+            let wedged = Frames::new(mesh.faces(), mesh.topology(), &geometry);
+            let kinds = |k: Star| wedged.star.iter().filter(|s| **s == k).count();
+            assert!(kinds(Star::Cycle) > 20, "{} saddles", kinds(Star::Cycle));
+            let mut full = wedged.clone();
+            full.star.iter_mut().for_each(|s| *s = Star::Unordered);
+            let (lo, hi) = mesh.bounding_box();
+            let scale = to_f64((hi - lo).norm());
+            for source in [0, mesh.n_vertices() as u32 / 2 + 3] {
+                let (a, na) = run(&wedged, &[source]);
+                let (b, nb) = run(&full, &[source]);
+                for (v, (x, y)) in a.iter().zip(&b).enumerate() {
+                    let err = to_f64(*x - *y).abs();
+                    assert!(
+                        err <= to_f64(epsilon::<T>()) * 1024.0 * scale,
+                        "vertex {v}: {} against {}",
+                        to_f64(*x),
+                        to_f64(*y)
+                    );
+                }
+                assert!(na < nb, "windows: {na} with wedges, {nb} without");
+            }
+        }
+        // (The height field has reflex boundary vertices, so the boundary case is taken.)
+        let square = bumpy_square::<T>();
+        let geometry = IntrinsicGeometry::new(&square);
+        let frames = Frames::new(square.faces(), square.topology(), &geometry);
+        assert!(frames.star.contains(&Star::Chain));
+    }
+
+    #[test]
+    fn wedges_are_exact_f64() {
+        wedges_are_exact::<f64>();
+    }
+
+    #[test]
+    fn wedges_are_exact_f32() {
+        wedges_are_exact::<f32>();
+    }
+}
