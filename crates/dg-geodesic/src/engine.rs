@@ -1066,6 +1066,9 @@ fn emit_vertex<T: Real>(
 /// of the rays passing beside `v`, which the windows through `v`'s faces carry up to these
 /// bounds exactly; the slack absorbs the rounding of the angles.
 fn continuations<T: Real>(conn: &Frames<T>, v: usize, arrival: Arrival<T>) -> Option<[[T; 2]; 3]> {
+    if conn.star[v] == Star::Unordered {
+        return None;
+    }
     let [x, y] = arrival.dir;
     let psi = conn.star_angle[arrival.slot as usize] + y.atan2(x);
     let full = conn.theta[v];
@@ -1077,16 +1080,14 @@ fn continuations<T: Real>(conn: &Frames<T>, v: usize, arrival: Arrival<T>) -> Op
     let slack = dg_core::epsilon::<T>() * lit::<T>(64.0) * (full + pi);
     let inf = lit::<T>(f64::INFINITY);
     let empty = [inf, -inf];
-    match conn.star[v] {
-        Star::Unordered => None,
-        Star::Cycle => {
-            // `[lo, hi]` is shorter than `Θ`, so it and its copies shifted by `±Θ` meet
-            // `[0, Θ]` in at most two ranges.
-            let (lo, hi) = (psi + pi - slack, psi + full - pi + slack);
-            Some([-full, T::zero(), full].map(|shift| [lo + shift, hi + shift]))
-        }
-        Star::Chain => Some([[-inf, psi - pi + slack], [psi + pi - slack, inf], empty]),
-    }
+    Some(if conn.star[v] == Star::Chain {
+        [[-inf, psi - pi + slack], [psi + pi - slack, inf], empty]
+    } else {
+        // `[lo, hi]` is shorter than `Θ`, so it and its copies shifted by `±Θ` meet `[0, Θ]`
+        // in at most two ranges.
+        let (lo, hi) = (psi + pi - slack, psi + full - pi + slack);
+        [-full, T::zero(), full].map(|shift| [lo + shift, hi + shift])
+    })
 }
 
 /// Where the ray from the corner `(cx, cy)` of the frame of an edge of length `l`, at angle
